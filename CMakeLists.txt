@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.20)
+project(hskel VERSION 0.1.0 LANGUAGES CXX)
+
+option(HSKEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HSKEL_BUILD_APPS "Build the hskel command-line tool" ON)
+option(HSKEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HSKEL_WITH_CGAL "Build the optional CGAL target (GPL; isotropic remeshing)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)            # also brings SuiteSparse::CHOLMOD
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(assimp REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nanoflann REQUIRED)
+
+# Warnings for our own targets only.
+add_library(hskel_warnings INTERFACE)
+target_compile_options(hskel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+# The library: one algorithm per file pair under src/<module>/.
+file(GLOB HSKEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
+list(FILTER HSKEL_SOURCES EXCLUDE REGEX ".*/src/remesh/.*")
+add_library(hskel ${HSKEL_SOURCES})
+target_include_directories(hskel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hskel
+  PUBLIC Eigen3::Eigen
+  PRIVATE hskel_warnings nlohmann_json::nlohmann_json assimp::assimp TinyGLTF::TinyGLTF
+          nanoflann::nanoflann)
+if(TARGET SuiteSparse::CHOLMOD)
+  target_link_libraries(hskel PRIVATE SuiteSparse::CHOLMOD)
+  target_compile_definitions(hskel PRIVATE HSKEL_HAVE_CHOLMOD=1)
+endif()
+
+# Optional GPL target: everything that includes CGAL lives here and only here.
+set(HSKEL_HAVE_CGAL OFF)
+if(HSKEL_WITH_CGAL)
+  find_package(CGAL QUIET)
+  if(CGAL_FOUND)
+    set(HSKEL_HAVE_CGAL ON)
+    file(GLOB HSKEL_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/remesh/*.cpp)
+    add_library(hskel_cgal ${HSKEL_CGAL_SOURCES})
+    target_link_libraries(hskel_cgal PUBLIC hskel PRIVATE CGAL::CGAL hskel_warnings)
+    target_compile_definitions(hskel_cgal PUBLIC HSKEL_HAVE_CGAL=1)
+  else()
+    message(STATUS "CGAL not found: the remesh command and remeshing tests are disabled")
+  endif()
+endif()
+
+if(HSKEL_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  file(GLOB HSKEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+  add_executable(hskel_cli ${HSKEL_APP_SOURCES})
+  set_target_properties(hskel_cli PROPERTIES OUTPUT_NAME hskel)
+  target_link_libraries(hskel_cli PRIVATE hskel CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
+                        hskel_warnings)
+  if(HSKEL_HAVE_CGAL)
+    target_link_libraries(hskel_cli PRIVATE hskel_cgal)
+  endif()
+endif()
+
+if(HSKEL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB HSKEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*/*.cpp)
+  if(NOT HSKEL_HAVE_CGAL)
+    list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/remesh/.*")
+  endif()
+  add_executable(hskel_tests ${HSKEL_TEST_SOURCES} tests/test_support.cpp)
+  target_include_directories(hskel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(hskel_tests PRIVATE hskel GTest::gtest GTest::gtest_main hskel_warnings)
+  if(HSKEL_HAVE_CGAL)
+    target_link_libraries(hskel_tests PRIVATE hskel_cgal)
+  endif()
+  target_compile_definitions(hskel_tests PRIVATE
+    HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+  include(GoogleTest)
+  gtest_discover_tests(hskel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(HSKEL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB HSKEL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  add_executable(hskel_bench ${HSKEL_BENCH_SOURCES})
+  target_link_libraries(hskel_bench PRIVATE hskel benchmark::benchmark hskel_warnings)
+  if(HSKEL_HAVE_CGAL)
+    target_link_libraries(hskel_bench PRIVATE hskel_cgal)
+  endif()
+  target_compile_definitions(hskel_bench PRIVATE
+    HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+endif()

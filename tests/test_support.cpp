@@ -1,0 +1,105 @@
+#include "test_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <vector>
+
+namespace hskel::test {
+
+Mesh icosphere(int subdivisions, double radius) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : v) p.normalize();
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      v.push_back((v[a] + v[b]).normalized());
+      return mid[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<Eigen::Vector3i> nf;
+    for (const auto& tri : f) {
+      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      nf.push_back({tri[0], a, c});
+      nf.push_back({tri[1], b, a});
+      nf.push_back({tri[2], c, b});
+      nf.push_back({a, b, c});
+    }
+    f = std::move(nf);
+  }
+  Eigen::MatrixX3d V(v.size(), 3);
+  for (size_t i = 0; i < v.size(); ++i) V.row(i) = radius * v[i].transpose();
+  Eigen::MatrixX3i F(f.size(), 3);
+  for (size_t i = 0; i < f.size(); ++i) F.row(i) = f[i].transpose();
+  return Mesh(V, F);
+}
+
+Mesh open_cylinder(double radius, double height, int segments, int rings) {
+  Eigen::MatrixX3d V((rings + 1) * segments, 3);
+  for (int r = 0; r <= rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      // Offset every other ring by half a segment for well-shaped triangles.
+      const double a = 2.0 * M_PI * (s + 0.5 * (r % 2)) / segments;
+      V.row(r * segments + s) << radius * std::cos(a), radius * std::sin(a), height * r / rings;
+    }
+  Eigen::MatrixX3i F(2 * rings * segments, 3);
+  int k = 0;
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const int a = r * segments + s, b = r * segments + (s + 1) % segments;
+      const int c = (r + 1) * segments + s, d = (r + 1) * segments + (s + 1) % segments;
+      if (r % 2 == 0) {
+        F.row(k++) << a, b, c;
+        F.row(k++) << b, d, c;
+      } else {
+        F.row(k++) << a, d, c;
+        F.row(k++) << a, b, d;
+      }
+    }
+  return Mesh(V, F);
+}
+
+Mesh torus(double R, double r, int major_segments, int minor_segments) {
+  Eigen::MatrixX3d V(major_segments * minor_segments, 3);
+  for (int i = 0; i < major_segments; ++i)
+    for (int j = 0; j < minor_segments; ++j) {
+      const double u = 2.0 * M_PI * i / major_segments, w = 2.0 * M_PI * j / minor_segments;
+      V.row(i * minor_segments + j) << (R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
+          r * std::sin(w);
+    }
+  Eigen::MatrixX3i F(2 * major_segments * minor_segments, 3);
+  int k = 0;
+  for (int i = 0; i < major_segments; ++i)
+    for (int j = 0; j < minor_segments; ++j) {
+      const int i1 = (i + 1) % major_segments, j1 = (j + 1) % minor_segments;
+      const int a = i * minor_segments + j, b = i1 * minor_segments + j;
+      const int c = i1 * minor_segments + j1, d = i * minor_segments + j1;
+      F.row(k++) << a, b, c;
+      F.row(k++) << a, c, d;
+    }
+  return Mesh(V, F);
+}
+
+std::string shared_data(const std::string& relative) {
+  const std::filesystem::path p = std::filesystem::path(HSKEL_SHARED_DATA_DIR) / relative;
+  return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+std::string temp_directory(const std::string& prefix) {
+  static std::mt19937 rng(std::random_device{}());
+  auto dir = std::filesystem::temp_directory_path() /
+             (prefix + "-" + std::to_string(rng()) + "-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace hskel::test

@@ -1,0 +1,30 @@
+// Shared test fixtures: analytic meshes generated in code and access to ../shared/data.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hskel/mesh/mesh.h"
+
+namespace hskel::test {
+
+// Icosphere of the given radius centred at the origin; `subdivisions` 1-to-4 splits (0 = icosahedron).
+Mesh icosphere(int subdivisions, double radius = 1.0);
+// Open cylinder (no caps) of radius r along z in [0, height], `segments` around, `rings` along.
+Mesh open_cylinder(double radius, double height, int segments, int rings);
+// Torus around z with major radius R and minor radius r.
+Mesh torus(double R, double r, int major_segments, int minor_segments);
+
+// Absolute path of a file under ../shared/data, or "" when it does not exist (a newcomer's clone).
+std::string shared_data(const std::string& relative);
+
+// A fresh empty temporary directory, removed by the caller's responsibility (tests write only there).
+std::string temp_directory(const std::string& prefix);
+
+}  // namespace hskel::test
+
+// Skips the current test with a message when the shared data file is missing.
+#define HSKEL_REQUIRE_SHARED(var, rel)                                                  \
+  const std::string var = ::hskel::test::shared_data(rel);                              \
+  if (var.empty()) GTEST_SKIP() << "../shared/data/" << (rel) << " not present: skipped"
