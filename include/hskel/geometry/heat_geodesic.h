@@ -1,0 +1,49 @@
+// Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013), used by SPEC stage 2 (clustering
+// extremities, symmetric boundary values) and by source-point mapping.
+//   1. u = (M + t L)^-1 delta_s      heat diffused for a short time t = (t_factor * mean edge length)^2
+//   2. X = -grad u / |grad u|        per face
+//   3. L phi = -div X                the distance up to a constant, shifted so that phi(s) = 0.
+// Both systems are factored once in HeatGeodesicSolver; each query is two back-substitutions.
+// Several components: the Poisson system pins one vertex per component; vertices of a component without
+// a source get +infinity.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <vector>
+
+#include "hskel/mesh/mesh.h"
+#include "hskel/solver/cholesky_solver.h"
+
+namespace hskel {
+
+struct HeatGeodesicOptions {
+  // Diffusion time t = (t_factor * mean edge length)^2; 1 is the value recommended by Crane et al.
+  double t_factor = 1.0;
+  CholeskySolverOptions solver;
+};
+
+class HeatGeodesicSolver {
+ public:
+  // L: cotan Laplacian of mesh, vertex_area: lumped mass (both reused, not recomputed). Throws SolverFailure.
+  HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
+                     const HeatGeodesicOptions& options = {});
+  ~HeatGeodesicSolver();
+
+  // #V distance to the nearest of `sources` (vertex indices). Throws InvalidInput for an empty or
+  // out-of-range source list.
+  Eigen::VectorXd distance(const std::vector<int>& sources) const;
+
+ private:
+  const Mesh* mesh_;
+  std::unique_ptr<CholeskySolver> heat_, poisson_;
+  std::vector<int> pins_;               // one vertex per component for the Poisson solve
+  Eigen::MatrixX3d cot_;                // #F by 3: 1/2 cot of the angle at each corner
+  Eigen::MatrixX3d face_normal_times_area2_;  // #F by 3: (v1-v0)x(v2-v0)
+};
+
+// One-call form: builds L, M and the solver, returns the distance from `source`.
+Eigen::VectorXd heat_geodesic_distance(const Mesh& mesh, int source, const HeatGeodesicOptions& options = {});
+
+}  // namespace hskel

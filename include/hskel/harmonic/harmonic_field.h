@@ -1,0 +1,91 @@
+// Harmonic field of one pose (SPEC stages 2-3, paper §3.3).
+//
+//   1. Poisson field   L p = M H, p(source) = 0, H the signed mean curvature. p >= 0 grows away from the source
+//                      and its local maxima sit at the extremities (feet, tail tip, fingers) (Dong et al.).
+//   2. Extremities     local maxima of p, kept when their topological persistence in the superlevel-set
+//                      filtration of p is at least min_persistence x (max p - min p) (this removes the bumps
+//                      of a noisy p without a mesh-dependent radius), then clustered: a maximum within
+//                      cluster_radius x sqrt(area) (geodesic) of a higher kept one joins its cluster.
+//   3. Symmetry        extremities whose geodesic distance to the source differs by at most
+//                      symmetry_tolerance (relative) share one boundary value: the mean of their p.
+//   4. Harmonic        L f = 0 with f(source) = 0 and f(extremity) = its value, normalised to [0, 1] by the
+//                      largest value.
+// Domain: the connected component holding the source. Vertices of other components (the wolf's eyes) get
+// NaN in p and f, and a warning is logged.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <string>
+#include <vector>
+
+#include "hskel/core/reporter.h"
+#include "hskel/geometry/heat_geodesic.h"
+#include "hskel/mesh/mesh.h"
+#include "hskel/solver/cholesky_solver.h"
+
+namespace hskel {
+
+struct HarmonicFieldOptions {
+  // Relative persistence a maximum of p needs to count as an extremity (fraction of the range of p).
+  double min_persistence = 0.04;
+  // Maxima closer than this (geodesic, as a fraction of sqrt(surface area)) to a higher one are merged.
+  double cluster_radius = 0.1;
+  // Extremities whose geodesic distance to the source differs by at most this fraction share a value.
+  double symmetry_tolerance = 0.05;
+  HeatGeodesicOptions geodesic;
+  CholeskySolverOptions solver;
+
+  bool is_valid(std::string* why) const;
+};
+
+// One Dirichlet constraint of the harmonic function: a boundary vertex at an extremity.
+struct Extremity {
+  int vertex = -1;          // vertex index in the pose
+  double poisson = 0.0;     // p(vertex)
+  double persistence = 0.0; // relative persistence of the maximum (1 for the global maximum)
+  double geodesic = 0.0;    // geodesic distance to the source
+  int symmetry_group = -1;  // extremities of one group share `value`
+  double value = 0.0;       // boundary value of f, in (0, 1] after normalisation
+};
+
+// The per-mesh operators, built once and shared by every stage (STYLE.md "Factor once").
+struct MeshOperators {
+  Eigen::SparseMatrix<double> L;   // cotangent Laplacian (PSD)
+  Eigen::VectorXd vertex_area;     // lumped mass
+  Eigen::VectorXd mean_curvature;  // signed H
+  Eigen::VectorXd gaussian_curvature;
+};
+MeshOperators mesh_operators(const Mesh& mesh);
+
+// p with L p = M H, p(source) = 0 on the source's component (NaN elsewhere). Throws InvalidInput for a
+// bad source, SolverFailure if the solve fails.
+Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
+                              const CholeskySolverOptions& solver = {});
+
+// Extremities of p (steps 2-3 above), highest p first. `geodesic` answers distance queries on `mesh`.
+std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& ops, const Eigen::VectorXd& p,
+                                        int source, const HeatGeodesicSolver& geodesic,
+                                        const HarmonicFieldOptions& options = {});
+
+// f with L f = 0, f(source) = 0, f(e.vertex) = e.value; values are used as given (normalise them first).
+// NaN outside the source's component. Throws InvalidInput when a constraint vertex is out of range or not
+// in the source's component.
+Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
+                                  const std::vector<Extremity>& constraints, const CholeskySolverOptions& solver = {});
+
+struct HarmonicFieldResult {
+  int source = -1;
+  Eigen::VectorXd f;                 // #V harmonic function in [0, 1] (NaN outside the source's component)
+  Eigen::VectorXd poisson;           // #V p
+  std::vector<Extremity> extremities;
+  MeshOperators operators;
+  // Seconds spent: operators (L, M, H, K), factorisations + Poisson, extremities, harmonic solve.
+  double seconds_operators = 0.0, seconds_poisson = 0.0, seconds_extremities = 0.0, seconds_harmonic = 0.0;
+};
+
+// All of the above for one pose. Throws InvalidInput (bad options or source), SolverFailure.
+HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicFieldOptions& options = {},
+                                   const Reporter& reporter = silent_reporter());
+
+}  // namespace hskel

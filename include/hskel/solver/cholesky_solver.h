@@ -1,0 +1,66 @@
+// Sparse Cholesky solver with Dirichlet constraints, factored once and reused (STYLE.md "Factor once";
+// SPEC "Notation").
+//
+// Solves A x = b where the entries x[c] for c in `fixed` are prescribed: with I the free indices,
+//   A_II x_I = b_I - A_IC x_C,
+// A_II being factored once in the constructor. A must be symmetric positive semi-definite and A_II positive
+// definite: for a Laplacian that means every connected component holds at least one fixed vertex (or A has
+// a mass term, as M + tL does). A singular A_II is detected and reported as SolverFailure.
+//
+// Back end: CHOLMOD (supernodal LLT) where the library was built with it and the system is large, Eigen's
+// SimplicialLDLT otherwise; measured on the 8.4k-vertex horse, SimplicialLDLT is the faster of the two
+// below a few tens of thousands of unknowns.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hskel {
+
+enum class SolverBackend {
+  automatic,         // CHOLMOD when available and the free system has >= cholmod_min_size unknowns
+  simplicial_ldlt,   // Eigen::SimplicialLDLT
+  cholmod,           // CHOLMOD supernodal; SolverFailure if hskel was built without it
+};
+
+struct CholeskySolverOptions {
+  SolverBackend backend = SolverBackend::automatic;
+  // With `automatic`, systems at least this large go to CHOLMOD.
+  int cholmod_min_size = 60000;
+  // A pivot below this fraction of the largest one marks A_II as singular.
+  double singular_pivot_tolerance = 1e-12;
+};
+
+class CholeskySolver {
+ public:
+  // A: n by n symmetric; fixed: distinct indices in [0, n) with prescribed values. Throws InvalidInput
+  // for bad sizes or indices, SolverFailure if the factorisation fails or A_II is singular.
+  explicit CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector<int> fixed = {},
+                          const CholeskySolverOptions& options = {});
+  ~CholeskySolver();
+  CholeskySolver(CholeskySolver&&) noexcept;
+  CholeskySolver& operator=(CholeskySolver&&) noexcept;
+
+  // x with x[fixed[k]] = fixed_values[k] and A_II x_I = b_I - A_IC x_C. b has n entries (an empty b means
+  // zero); fixed_values has fixed().size() entries (empty = zeros). Throws SolverFailure if the solve
+  // fails or produces non-finite values, InvalidInput on size mismatch.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd& fixed_values = {}) const;
+  // Column by column, with one column of fixed values per right-hand side.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B, const Eigen::MatrixXd& fixed_values) const;
+
+  int size() const { return n_; }
+  const std::vector<int>& fixed() const { return fixed_; }
+  // "simplicial_ldlt" or "cholmod".
+  std::string backend_name() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int n_ = 0;
+  std::vector<int> fixed_;
+};
+
+}  // namespace hskel

@@ -1,0 +1,118 @@
+#include "hskel/geometry/heat_geodesic.h"
+
+#include <Eigen/Geometry>
+#include <limits>
+
+#include "hskel/core/error.h"
+#include "hskel/geometry/cotan_laplacian.h"
+#include "hskel/geometry/mass_matrix.h"
+
+namespace hskel {
+
+HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatrix<double>& L,
+                                       const Eigen::VectorXd& vertex_area, const HeatGeodesicOptions& options)
+    : mesh_(&mesh) {
+  if (L.rows() != mesh.num_vertices() || vertex_area.size() != mesh.num_vertices())
+    throw InvalidInput("HeatGeodesicSolver: L and vertex_area must match the mesh's vertex count");
+  if (!(options.t_factor > 0.0)) throw InvalidInput("HeatGeodesicOptions: t_factor must be positive");
+  const double h = options.t_factor * mesh.mean_edge_length();
+  const double t = h * h;
+  Eigen::SparseMatrix<double> A = L * t;
+  for (int i = 0; i < mesh.num_vertices(); ++i) A.coeffRef(i, i) += vertex_area[i];
+  // Unreferenced vertices have a zero row in M + tL: fix them so the system stays definite.
+  std::vector<int> unreferenced;
+  for (int i = 0; i < mesh.num_vertices(); ++i)
+    if (mesh.vertex_component()[i] < 0) unreferenced.push_back(i);
+  heat_ = std::make_unique<CholeskySolver>(A, unreferenced, options.solver);
+
+  pins_.assign(mesh.num_components(), -1);
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    const int c = mesh.vertex_component()[i];
+    if (c >= 0 && pins_[c] < 0) pins_[c] = i;
+  }
+  std::vector<int> fixed = pins_;
+  fixed.insert(fixed.end(), unreferenced.begin(), unreferenced.end());
+  poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
+
+  const auto& V = mesh.V();
+  const auto& F = mesh.F();
+  cot_.resize(F.rows(), 3);
+  face_normal_times_area2_.resize(F.rows(), 3);
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+    face_normal_times_area2_.row(f) = n.transpose();
+    const double dbl = n.norm();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k));
+      const Eigen::Vector3d b = V.row(F(f, (k + 2) % 3)) - V.row(F(f, k));
+      cot_(f, k) = dbl > 0.0 ? 0.5 * a.dot(b) / dbl : 0.0;
+    }
+  }
+}
+
+HeatGeodesicSolver::~HeatGeodesicSolver() = default;
+
+Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) const {
+  const Mesh& mesh = *mesh_;
+  const int n = mesh.num_vertices();
+  if (sources.empty()) throw InvalidInput("heat geodesic: no source vertex given");
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (int s : sources) {
+    if (s < 0 || s >= n)
+      throw InvalidInput("heat geodesic: source vertex " + std::to_string(s) + " out of range [0, " +
+                         std::to_string(n) + ")");
+    delta[s] = 1.0;
+  }
+  const Eigen::VectorXd u = heat_->solve(delta);
+
+  // Normalised gradient per face and its integrated divergence per vertex.
+  const auto& V = mesh.V();
+  const auto& F = mesh.F();
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d N2 = face_normal_times_area2_.row(f);
+    const double dbl = N2.norm();
+    if (!(dbl > 0.0)) continue;
+    const Eigen::Vector3d N = N2 / dbl;
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = V.row(F(f, (k + 2) % 3)) - V.row(F(f, (k + 1) % 3));  // edge opposite k
+      g += u[F(f, k)] * N.cross(e);
+    }
+    const double gn = g.norm();
+    if (!(gn > 0.0)) continue;
+    const Eigen::Vector3d X = -g / gn;
+    for (int k = 0; k < 3; ++k) {
+      const int i = F(f, k);
+      const Eigen::Vector3d e1 = V.row(F(f, (k + 1) % 3)) - V.row(i);
+      const Eigen::Vector3d e2 = V.row(F(f, (k + 2) % 3)) - V.row(i);
+      // cot_(f, j) is already halved: 1/2 (cot theta_2 e1.X + cot theta_1 e2.X).
+      div[i] += cot_(f, (k + 2) % 3) * e1.dot(X) + cot_(f, (k + 1) % 3) * e2.dot(X);
+    }
+  }
+  Eigen::VectorXd phi = poisson_->solve(-div);
+  // Shift each component so that its nearest source is at 0; source-less components are unreachable.
+  const int nc = mesh.num_components();
+  std::vector<double> offset(nc, std::numeric_limits<double>::infinity());
+  for (int s : sources) {
+    const int c = mesh.vertex_component()[s];
+    if (c >= 0) offset[c] = std::min(offset[c], phi[s]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int c = mesh.vertex_component()[i];
+    if (c < 0 || !std::isfinite(offset[c]))
+      phi[i] = std::numeric_limits<double>::infinity();
+    else
+      phi[i] = std::max(0.0, phi[i] - offset[c]);
+  }
+  return phi;
+}
+
+Eigen::VectorXd heat_geodesic_distance(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {
+  const Eigen::SparseMatrix<double> L = cotan_laplacian(mesh);
+  const Eigen::VectorXd area = vertex_areas(mesh);
+  return HeatGeodesicSolver(mesh, L, area, options).distance({source});
+}
+
+}  // namespace hskel

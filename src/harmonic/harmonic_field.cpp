@@ -1,0 +1,249 @@
+#include "hskel/harmonic/harmonic_field.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "hskel/core/error.h"
+#include "hskel/geometry/cotan_laplacian.h"
+#include "hskel/geometry/curvature.h"
+#include "hskel/geometry/mass_matrix.h"
+
+namespace hskel {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void check_source(const Mesh& mesh, int source) {
+  if (source < 0 || source >= mesh.num_vertices())
+    throw InvalidInput("source vertex " + std::to_string(source) + " is out of range [0, " +
+                       std::to_string(mesh.num_vertices()) + ")");
+  if (mesh.vertex_component()[source] < 0)
+    throw InvalidInput("source vertex " + std::to_string(source) + " belongs to no face");
+}
+
+// Fixed set: the given vertices plus every vertex outside the source's component (pinned to 0, reported
+// as NaN afterwards), so that the constrained Laplacian is definite.
+std::vector<int> vertices_outside(const Mesh& mesh, int component) {
+  std::vector<int> out;
+  for (int i = 0; i < mesh.num_vertices(); ++i)
+    if (mesh.vertex_component()[i] != component) out.push_back(i);
+  return out;
+}
+
+void mark_outside_nan(const Mesh& mesh, int component, Eigen::VectorXd& x) {
+  for (int i = 0; i < mesh.num_vertices(); ++i)
+    if (mesh.vertex_component()[i] != component) x[i] = std::numeric_limits<double>::quiet_NaN();
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+};
+
+}  // namespace
+
+bool HarmonicFieldOptions::is_valid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(min_persistence >= 0.0 && min_persistence < 1.0)) return fail("min_persistence must be in [0, 1)");
+  if (!(cluster_radius >= 0.0)) return fail("cluster_radius must be >= 0");
+  if (!(symmetry_tolerance >= 0.0 && symmetry_tolerance < 1.0)) return fail("symmetry_tolerance must be in [0, 1)");
+  if (!(geodesic.t_factor > 0.0)) return fail("geodesic.t_factor must be > 0");
+  return true;
+}
+
+MeshOperators mesh_operators(const Mesh& mesh) {
+  MeshOperators ops;
+  ops.L = cotan_laplacian(mesh);
+  ops.vertex_area = vertex_areas(mesh);
+  ops.mean_curvature = mean_curvature(mesh, ops.L, ops.vertex_area);
+  ops.gaussian_curvature = gaussian_curvature(mesh, ops.vertex_area);
+  return ops;
+}
+
+Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
+                              const CholeskySolverOptions& solver) {
+  check_source(mesh, source);
+  const int comp = mesh.vertex_component()[source];
+  std::vector<int> fixed = vertices_outside(mesh, comp);
+  fixed.push_back(source);
+  const Eigen::VectorXd rhs = ops.vertex_area.cwiseProduct(ops.mean_curvature);
+  Eigen::VectorXd p = CholeskySolver(ops.L, fixed, solver).solve(rhs);
+  mark_outside_nan(mesh, comp, p);
+  return p;
+}
+
+std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& ops, const Eigen::VectorXd& p,
+                                        int source, const HeatGeodesicSolver& geodesic,
+                                        const HarmonicFieldOptions& options) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InvalidInput("harmonic field options: " + why);
+  check_source(mesh, source);
+  const int comp = mesh.vertex_component()[source];
+  const int n = mesh.num_vertices();
+  if (p.size() != n) throw InvalidInput("find_extremities: p must have one value per vertex");
+
+  // Superlevel-set persistence of the maxima of p (vertices sorted by decreasing p, ties by index, which
+  // is the "simulation of simplicity" order that makes every maximum strict).
+  std::vector<int> order;
+  for (int i = 0; i < n; ++i)
+    if (mesh.vertex_component()[i] == comp) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return p[a] > p[b] || (p[a] == p[b] && a < b); });
+  const double pmax = p[order.front()], pmin = p[order.back()];
+  const double range = std::max(pmax - pmin, std::numeric_limits<double>::min());
+  UnionFind uf(n);
+  std::vector<int> peak(n, -1);  // per root: the vertex of its highest maximum
+  std::vector<bool> done(n, false);
+  std::vector<double> persistence(n, -1.0);
+  for (int v : order) {
+    int best = -1;
+    std::vector<int> roots;
+    for (int k = mesh.vv_offset()[v]; k < mesh.vv_offset()[v + 1]; ++k) {
+      const int u = mesh.vv_index()[k];
+      if (!done[u]) continue;
+      const int r = uf.find(u);
+      if (std::find(roots.begin(), roots.end(), r) != roots.end()) continue;
+      roots.push_back(r);
+      if (best < 0 || p[peak[r]] > p[peak[best]]) best = r;
+    }
+    done[v] = true;
+    if (best < 0) {
+      peak[v] = v;  // a new maximum is born
+      continue;
+    }
+    for (int r : roots)
+      if (r != best) {
+        persistence[peak[r]] = (p[peak[r]] - p[v]) / range;  // the lower peak dies at v
+        uf.parent[r] = best;
+      }
+    uf.parent[v] = best;
+  }
+  persistence[order.front()] = 1.0;
+
+  std::vector<int> candidates;
+  for (int v : order)
+    if (persistence[v] >= options.min_persistence && v != source) candidates.push_back(v);
+
+  const Eigen::VectorXd from_source = geodesic.distance({source});
+  const double radius = options.cluster_radius * std::sqrt(ops.vertex_area.sum());
+  std::vector<Extremity> kept;
+  std::vector<Eigen::VectorXd> kept_distance;
+  for (int v : candidates) {  // decreasing p
+    bool merged = false;
+    for (const auto& d : kept_distance)
+      if (d[v] < radius) merged = true;
+    if (merged) continue;
+    Extremity e;
+    e.vertex = v;
+    e.poisson = p[v];
+    e.persistence = persistence[v];
+    e.geodesic = from_source[v];
+    kept.push_back(e);
+    if (options.cluster_radius > 0.0) kept_distance.push_back(geodesic.distance({v}));
+  }
+
+  // Symmetry groups: sorted by geodesic distance to the source, a group holds the extremities within
+  // symmetry_tolerance of its nearest member.
+  std::vector<int> by_distance(kept.size());
+  std::iota(by_distance.begin(), by_distance.end(), 0);
+  std::sort(by_distance.begin(), by_distance.end(), [&](int a, int b) { return kept[a].geodesic < kept[b].geodesic; });
+  int group = -1;
+  double group_start = 0.0;
+  for (int idx : by_distance) {
+    if (group < 0 || kept[idx].geodesic - group_start > options.symmetry_tolerance * group_start) {
+      ++group;
+      group_start = kept[idx].geodesic;
+    }
+    kept[idx].symmetry_group = group;
+  }
+  std::vector<double> sum(group + 1, 0.0);
+  std::vector<int> count(group + 1, 0);
+  for (const auto& e : kept) sum[e.symmetry_group] += e.poisson, ++count[e.symmetry_group];
+  double vmax = 0.0;
+  for (auto& e : kept) {
+    e.value = sum[e.symmetry_group] / count[e.symmetry_group];
+    vmax = std::max(vmax, e.value);
+  }
+  if (!(vmax > 0.0))
+    throw SolverFailure("the Poisson field has no positive maximum: is the mesh oriented outward (check the "
+                        "face winding) and is the source on a protrusion?");
+  for (auto& e : kept) e.value /= vmax;
+  return kept;
+}
+
+Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
+                                  const std::vector<Extremity>& constraints, const CholeskySolverOptions& solver) {
+  check_source(mesh, source);
+  if (constraints.empty()) throw InvalidInput("harmonic function: no boundary constraint besides the source");
+  const int comp = mesh.vertex_component()[source];
+  std::vector<int> fixed = vertices_outside(mesh, comp);
+  const size_t outside = fixed.size();
+  fixed.push_back(source);
+  for (const auto& c : constraints) {
+    if (c.vertex < 0 || c.vertex >= mesh.num_vertices() || mesh.vertex_component()[c.vertex] != comp)
+      throw InvalidInput("harmonic function: constraint vertex " + std::to_string(c.vertex) +
+                         " is not on the source's component");
+    if (c.vertex == source) throw InvalidInput("harmonic function: a constraint is at the source vertex");
+    fixed.push_back(c.vertex);
+  }
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<int>(fixed.size()));
+  for (size_t k = 0; k < constraints.size(); ++k) values[outside + 1 + k] = constraints[k].value;
+  Eigen::VectorXd f = CholeskySolver(L, fixed, solver).solve(Eigen::VectorXd(), values);
+  mark_outside_nan(mesh, comp, f);
+  return f;
+}
+
+HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicFieldOptions& options,
+                                   const Reporter& reporter) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InvalidInput("harmonic field options: " + why);
+  check_source(mesh, source);
+  HarmonicFieldResult r;
+  r.source = source;
+  auto t0 = Clock::now();
+  r.operators = mesh_operators(mesh);
+  r.seconds_operators = seconds_since(t0);
+  if (mesh.num_components() > 1) {
+    const int comp = mesh.vertex_component()[source];
+    int outside = 0;
+    for (int c : mesh.vertex_component()) outside += c != comp;
+    reporter.warn("the mesh has " + std::to_string(mesh.num_components()) + " connected components; the field is " +
+                  "computed on the source's component only (" + std::to_string(outside) +
+                  " other vertices get NaN)");
+  }
+  reporter.progress("harmonic", 0.25);
+
+  t0 = Clock::now();
+  r.poisson = poisson_field(mesh, r.operators, source, options.solver);
+  r.seconds_poisson = seconds_since(t0);
+  reporter.progress("harmonic", 0.5);
+
+  t0 = Clock::now();
+  const HeatGeodesicSolver geodesic(mesh, r.operators.L, r.operators.vertex_area, options.geodesic);
+  r.extremities = find_extremities(mesh, r.operators, r.poisson, source, geodesic, options);
+  r.seconds_extremities = seconds_since(t0);
+  reporter.info(std::to_string(r.extremities.size()) + " extremities in " +
+                std::to_string(r.extremities.empty() ? 0 : r.extremities.back().symmetry_group + 1) +
+                " symmetry groups");
+  reporter.progress("harmonic", 0.75);
+
+  t0 = Clock::now();
+  r.f = harmonic_function(mesh, r.operators.L, source, r.extremities, options.solver);
+  r.seconds_harmonic = seconds_since(t0);
+  reporter.progress("harmonic", 1.0);
+  return r;
+}
+
+}  // namespace hskel
