@@ -1,0 +1,245 @@
+// hskel command-line tool. Only argument parsing, rendering of progress/log lines and error reporting live
+// here; every algorithm is in the library.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hskel/core/error.h"
+#include "hskel/harmonic/harmonic_field.h"
+#include "hskel/io/read_mesh.h"
+#include "hskel/io/write_mesh.h"
+#include "hskel/synth/synthetic_figure.h"
+#ifdef HSKEL_HAVE_CGAL
+#include "hskel/remesh/isotropic_remesh.h"
+#endif
+
+namespace {
+
+hskel::Reporter make_reporter(bool verbose) {
+  hskel::Reporter r;
+  r.on_log = [verbose](hskel::LogLevel level, const std::string& m) {
+    switch (level) {
+      case hskel::LogLevel::debug:
+        if (verbose) spdlog::debug(m);
+        break;
+      case hskel::LogLevel::info:
+        spdlog::info(m);
+        break;
+      case hskel::LogLevel::warning:
+        spdlog::warn(m);
+        break;
+    }
+  };
+  r.on_progress = [verbose](const std::string& stage, double fraction) {
+    if (verbose) spdlog::debug("[{}] {:.0f}%", stage, 100.0 * fraction);
+  };
+  return r;
+}
+
+// Parses "x,y,z".
+Eigen::Vector3d parse_point(const std::string& s) {
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(s);
+  if (!(in >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !p.allFinite())
+    throw hskel::InvalidInput("--source expects X,Y,Z (three comma-separated numbers), got '" + s + "'");
+  return p;
+}
+
+int nearest_vertex(const hskel::Mesh& mesh, const Eigen::Vector3d& p) {
+  int best = 0;
+  (mesh.V().rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return best;
+}
+
+struct SourceArgs {
+  int vertex = -1;
+  std::string point;
+};
+
+int resolve_source(const hskel::Mesh& mesh, const SourceArgs& s) {
+  if (s.vertex >= 0) {
+    if (s.vertex >= mesh.num_vertices())
+      throw hskel::InvalidInput("--source-vertex " + std::to_string(s.vertex) + " is out of range: the mesh has " +
+                                std::to_string(mesh.num_vertices()) + " vertices");
+    return s.vertex;
+  }
+  if (!s.point.empty()) {
+    const int v = nearest_vertex(mesh, parse_point(s.point));
+    spdlog::info("source point {} snapped to vertex {}", s.point, v);
+    return v;
+  }
+  throw hskel::InvalidInput("give a source point: --source-vertex N or --source X,Y,Z");
+}
+
+// Writes the harmonic field of one pose: OUT (mesh with per-vertex f, p, H, K and a constraint flag) and
+// OUT's stem + ".boundary.ply" (source and extremity points with their values).
+void write_harmonic(const std::string& out, const hskel::Mesh& mesh, const hskel::HarmonicFieldResult& r) {
+  Eigen::VectorXd constraint = Eigen::VectorXd::Constant(mesh.num_vertices(), -1.0);
+  constraint[r.source] = 0.0;
+  for (size_t k = 0; k < r.extremities.size(); ++k) constraint[r.extremities[k].vertex] = static_cast<double>(k + 1);
+  hskel::write_mesh(out, mesh,
+                    {{"f", r.f},
+                     {"p", r.poisson},
+                     {"mean_curvature", r.operators.mean_curvature},
+                     {"gaussian_curvature", r.operators.gaussian_curvature},
+                     {"constraint", constraint}});
+  const int n = static_cast<int>(r.extremities.size()) + 1;
+  Eigen::MatrixX3d P(n, 3);
+  Eigen::VectorXd vertex(n), value(n), group(n), geodesic(n);
+  P.row(0) = mesh.V().row(r.source);
+  vertex[0] = r.source, value[0] = 0.0, group[0] = -1.0, geodesic[0] = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const auto& e = r.extremities[k - 1];
+    P.row(k) = mesh.V().row(e.vertex);
+    vertex[k] = e.vertex, value[k] = e.value, group[k] = e.symmetry_group, geodesic[k] = e.geodesic;
+  }
+  const std::filesystem::path p(out);
+  const std::string boundary = (p.parent_path() / (p.stem().string() + ".boundary.ply")).string();
+  hskel::write_points_ply(boundary, P, {{"vertex", vertex}, {"value", value}, {"symmetry_group", group},
+                                        {"geodesic", geodesic}});
+}
+
+void print_harmonic_summary(const hskel::Mesh& mesh, const hskel::HarmonicFieldResult& r) {
+  std::printf("  %d vertices, %d faces; source vertex %d\n", mesh.num_vertices(), mesh.num_faces(), r.source);
+  std::printf("  %zu extremities (vertex  value  group  geodesic-to-source):\n", r.extremities.size());
+  for (const auto& e : r.extremities)
+    std::printf("    %7d  %.4f  %d  %.4g\n", e.vertex, e.value, e.symmetry_group, e.geodesic);
+  std::printf("  seconds: operators %.4f  poisson %.4f  extremities %.4f  harmonic %.4f  total %.4f\n",
+              r.seconds_operators, r.seconds_poisson, r.seconds_extremities, r.seconds_harmonic,
+              r.seconds_operators + r.seconds_poisson + r.seconds_extremities + r.seconds_harmonic);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hskel: animation skeletons from example poses (He, Xiao, Seah 2009, harmonic 1-forms)"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Print debug lines and progress");
+
+  // info
+  auto* info = app.add_subcommand("info", "Read a mesh and report its topology and defects");
+  std::string info_in;
+  info->add_option("MESH", info_in, "Mesh file (obj, ply, off, stl, gltf, glb, fbx, dae)")->required();
+
+  // harmonic
+  auto* harmonic = app.add_subcommand("harmonic", "Harmonic field of one pose (SPEC stages 2-3)");
+  std::string h_in, h_out;
+  SourceArgs h_source;
+  hskel::HarmonicFieldOptions h_opts;
+  harmonic->add_option("MESH", h_in, "Input mesh")->required();
+  harmonic->add_option("-o,--output", h_out, "Output PLY with per-vertex f (and p, H, K, constraint)")->required();
+  harmonic->add_option("--source-vertex", h_source.vertex, "Source vertex index");
+  harmonic->add_option("--source", h_source.point, "Source point X,Y,Z (snapped to the nearest vertex)");
+  harmonic->add_option("--min-persistence", h_opts.min_persistence, "Relative persistence of an extremity")
+      ->capture_default_str();
+  harmonic->add_option("--cluster-radius", h_opts.cluster_radius, "Cluster radius / sqrt(area)")->capture_default_str();
+  harmonic->add_option("--symmetry-tolerance", h_opts.symmetry_tolerance,
+                       "Relative geodesic-distance tolerance for shared boundary values")
+      ->capture_default_str();
+
+  // synth
+  auto* synth = app.add_subcommand("synth", "Generate a synthetic articulated figure in several poses");
+  std::string s_out;
+  hskel::SyntheticFigureOptions s_opts;
+  synth->add_option("-o,--output", s_out, "Output directory")->required();
+  synth->add_option("--poses", s_opts.num_poses, "Number of poses")->capture_default_str();
+  synth->add_option("--limbs", s_opts.num_limbs, "Number of limbs (2-4)")->capture_default_str();
+  synth->add_option("--bones-per-limb", s_opts.bones_per_limb, "Bones per limb (2-3)")->capture_default_str();
+  synth->add_option("--cell-size", s_opts.cell_size, "Meshing cell size (figure height ~1)")->capture_default_str();
+  synth->add_option("--max-bend", s_opts.max_bend_degrees, "Largest joint rotation, degrees")->capture_default_str();
+  synth->add_option("--seed", s_opts.seed, "Random seed")->capture_default_str();
+
+  // example
+  auto* example = app.add_subcommand("example", "Generate the bundled example and run the pipeline on it");
+  std::string e_out = "example";
+  example->add_option("-o,--output", e_out, "Output directory")->capture_default_str();
+
+#ifdef HSKEL_HAVE_CGAL
+  auto* remesh = app.add_subcommand("remesh", "Isotropic remeshing (CGAL) to give a pose its own triangulation");
+  std::string r_in, r_out;
+  hskel::IsotropicRemeshOptions r_opts;
+  remesh->add_option("IN", r_in, "Input mesh")->required();
+  remesh->add_option("OUT", r_out, "Output mesh (.obj or .ply)")->required();
+  remesh->add_option("--target-edge-length", r_opts.target_edge_length, "Target edge length (mesh units)");
+  remesh->add_option("--relative-edge-length", r_opts.relative_edge_length, "Target edge length / bbox diagonal")
+      ->capture_default_str();
+  remesh->add_option("--iterations", r_opts.iterations, "Remeshing iterations")->capture_default_str();
+#endif
+
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("hskel"));
+  spdlog::set_pattern("%^[%l]%$ %v");
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+  const hskel::Reporter reporter = make_reporter(verbose);
+
+  try {
+    if (info->parsed()) {
+      const hskel::Mesh mesh = hskel::read_mesh(info_in, {}, reporter);
+      std::printf("%s: %d vertices, %d faces, %d edges, %d component(s), Euler characteristic %d\n", info_in.c_str(),
+                  mesh.num_vertices(), mesh.num_faces(), mesh.num_edges(), mesh.num_components(),
+                  mesh.report().euler_characteristic);
+      std::printf("  bbox diagonal %.6g, area %.6g, mean edge length %.6g\n", mesh.bbox_diagonal(), mesh.area(),
+                  mesh.mean_edge_length());
+      for (const auto& line : mesh.report().describe()) std::printf("  %s\n", line.c_str());
+    } else if (harmonic->parsed()) {
+      const hskel::Mesh mesh = hskel::read_mesh(h_in, {}, reporter);
+      const int source = resolve_source(mesh, h_source);
+      const auto r = hskel::harmonic_field(mesh, source, h_opts, reporter);
+      write_harmonic(h_out, mesh, r);
+      std::printf("harmonic field of %s -> %s\n", h_in.c_str(), h_out.c_str());
+      print_harmonic_summary(mesh, r);
+    } else if (synth->parsed()) {
+      const auto fig = hskel::synthetic_figure(s_opts, reporter);
+      hskel::write_synthetic_figure(s_out, fig);
+      std::printf("synthetic figure: %zu joints, %zu poses -> %s\n", fig.joint_names.size(), fig.poses.size(),
+                  s_out.c_str());
+      for (size_t k = 0; k < fig.poses.size(); ++k)
+        std::printf("  pose %zu: %d vertices, %d faces, source vertex %d\n", k, fig.poses[k].mesh.num_vertices(),
+                    fig.poses[k].mesh.num_faces(), fig.poses[k].source_vertex);
+    } else if (example->parsed()) {
+      hskel::SyntheticFigureOptions o;
+      const auto fig = hskel::synthetic_figure(o, reporter);
+      hskel::write_synthetic_figure(e_out, fig);
+      std::printf("example: synthetic figure with %zu joints in %zu independently meshed poses -> %s\n",
+                  fig.joint_names.size(), fig.poses.size(), e_out.c_str());
+      for (size_t k = 0; k < fig.poses.size(); ++k) {
+        const auto& pose = fig.poses[k];
+        const auto r = hskel::harmonic_field(pose.mesh, pose.source_vertex, {}, reporter);
+        char name[64];
+        std::snprintf(name, sizeof name, "pose_%02zu.harmonic.ply", k);
+        const std::string out = (std::filesystem::path(e_out) / name).string();
+        write_harmonic(out, pose.mesh, r);
+        std::printf("pose %zu -> %s\n", k, out.c_str());
+        print_harmonic_summary(pose.mesh, r);
+      }
+    }
+#ifdef HSKEL_HAVE_CGAL
+    else if (remesh->parsed()) {
+      const hskel::Mesh mesh = hskel::read_mesh(r_in, {}, reporter);
+      const auto t0 = std::chrono::steady_clock::now();
+      const hskel::Mesh out = hskel::isotropic_remesh(mesh, r_opts, reporter);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      hskel::write_mesh(r_out, out);
+      std::printf("%s (%d vertices, %d faces) -> %s (%d vertices, %d faces) in %.3f s\n", r_in.c_str(),
+                  mesh.num_vertices(), mesh.num_faces(), r_out.c_str(), out.num_vertices(), out.num_faces(), s);
+    }
+#endif
+  } catch (const hskel::Error& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    spdlog::error("unexpected error: {}", e.what());
+    return 2;
+  }
+  return 0;
+}
