@@ -34,7 +34,7 @@ target_include_directories(hskel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hskel
   PUBLIC Eigen3::Eigen
   PRIVATE hskel_warnings nlohmann_json::nlohmann_json assimp::assimp TinyGLTF::TinyGLTF
-          nanoflann::nanoflann)
+          nanoflann::nanoflann Ceres::ceres)
 if(TARGET SuiteSparse::CHOLMOD)
   target_link_libraries(hskel PRIVATE SuiteSparse::CHOLMOD)
   target_compile_definitions(hskel PRIVATE HSKEL_HAVE_CHOLMOD=1)

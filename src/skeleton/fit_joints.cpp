@@ -1,0 +1,262 @@
+#include "hskel/skeleton/fit_joints.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "hskel/core/error.h"
+
+namespace hskel {
+namespace {
+
+// Parameter layout per pose k: root (3), one unit direction (3) per non-root joint; shared: one length
+// per non-root joint. A joint's position is root + sum over the path of length * direction.
+struct Layout {
+  int num_joints = 0, root = -1;
+  std::vector<int> parent;
+  std::vector<std::vector<int>> path;  // per joint: non-root joints from the root down to it (inclusive)
+};
+
+Layout make_layout(const std::vector<int>& parent) {
+  Layout l;
+  l.num_joints = static_cast<int>(parent.size());
+  l.parent = parent;
+  for (int j = 0; j < l.num_joints; ++j) {
+    if (parent[j] == -1) {
+      if (l.root >= 0) throw InvalidInput("fit_joints: the skeleton has more than one root");
+      l.root = j;
+    } else if (parent[j] < 0 || parent[j] >= l.num_joints || parent[j] == j) {
+      throw InvalidInput("fit_joints: joint " + std::to_string(j) + " has an invalid parent");
+    }
+  }
+  if (l.root < 0) throw InvalidInput("fit_joints: the skeleton has no root");
+  l.path.resize(l.num_joints);
+  for (int j = 0; j < l.num_joints; ++j) {
+    std::vector<int> p;
+    for (int c = j, guard = 0; c != l.root; c = parent[c], ++guard) {
+      if (guard > l.num_joints) throw InvalidInput("fit_joints: the parent links contain a cycle");
+      p.push_back(c);
+    }
+    std::reverse(p.begin(), p.end());
+    l.path[j] = std::move(p);
+  }
+  return l;
+}
+
+// Position of a joint: root + sum over the first n bones of its path of length * direction.
+template <typename T>
+void forward(const T* root, T const* const* dirs, T const* const* lens, int n, T* out) {
+  for (int d = 0; d < 3; ++d) out[d] = root[d];
+  for (int s = 0; s < n; ++s)
+    for (int d = 0; d < 3; ++d) out[d] += lens[s][0] * dirs[s][d];
+}
+
+template <typename T>
+T point_segment_distance(const T* a, const T* b, const Eigen::Vector3d& p) {
+  T ab[3], ap[3];
+  T ab2 = T(0), t = T(0);
+  for (int d = 0; d < 3; ++d) {
+    ab[d] = b[d] - a[d];
+    ap[d] = T(p[d]) - a[d];
+    ab2 += ab[d] * ab[d];
+    t += ab[d] * ap[d];
+  }
+  t = ab2 > T(1e-30) ? t / ab2 : T(0);
+  if (t < T(0)) t = T(0);
+  if (t > T(1)) t = T(1);
+  T s = T(1e-30);
+  for (int d = 0; d < 3; ++d) {
+    const T r = ap[d] - t * ab[d];
+    s += r * r;
+  }
+  return sqrt(s);
+}
+
+// Residual: (mean distance of the curve to its bone in pose k) - (the same in pose 0). With P bones on the
+// path from the root to the bone's child joint, the blocks are
+//   [root_0, dir_0 x P, root_k, dir_k x P, length x P]   (lengths are shared by the poses).
+struct CurveDistanceChange {
+  int path_len;
+  Eigen::MatrixX3d p0, pk;
+
+  template <typename T>
+  T mean_distance(const T* root, T const* const* dirs, T const* const* lens, const Eigen::MatrixX3d& pts) const {
+    T a[3], b[3];
+    forward(root, dirs, lens, path_len - 1, a);
+    forward(root, dirs, lens, path_len, b);
+    T s = T(0);
+    for (int i = 0; i < pts.rows(); ++i) s += point_segment_distance(a, b, Eigen::Vector3d(pts.row(i)));
+    return s / T(std::max<Eigen::Index>(1, pts.rows()));
+  }
+
+  template <typename T>
+  bool operator()(T const* const* params, T* residual) const {
+    const int P = path_len;
+    T const* const* lens = params + 2 * P + 2;
+    residual[0] = mean_distance(params[P + 1], params + P + 2, lens, pk) - mean_distance(params[0], params + 1, lens, p0);
+    return true;
+  }
+};
+
+// sqrt(lambda) (J_j^k - Jhat_j^k); blocks [root, dir x P, length x P].
+struct StayNearInitial {
+  int path_len;
+  Eigen::Vector3d target;
+  double weight;
+  template <typename T>
+  bool operator()(T const* const* params, T* residual) const {
+    T j[3];
+    forward(params[0], params + 1, params + 1 + path_len, path_len, j);
+    for (int d = 0; d < 3; ++d) residual[d] = T(weight) * (j[d] - T(target[d]));
+    return true;
+  }
+};
+
+Eigen::MatrixX3d subsample(const Eigen::MatrixX3d& p, int max_points) {
+  if (p.rows() <= max_points) return p;
+  Eigen::MatrixX3d out(max_points, 3);
+  for (int i = 0; i < max_points; ++i) out.row(i) = p.row(static_cast<Eigen::Index>(i) * p.rows() / max_points);
+  return out;
+}
+
+}  // namespace
+
+bool FitJointsOptions::is_valid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(lambda >= 0.0)) return fail("lambda must be >= 0");
+  if (max_iterations < 0) return fail("max_iterations must be >= 0");
+  if (max_points_per_curve < 1) return fail("max_points_per_curve must be >= 1");
+  if (num_threads < 1) return fail("num_threads must be >= 1");
+  return true;
+}
+
+FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& options) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InvalidInput("fit_joints options: " + why);
+  const Layout L = make_layout(input.parent);
+  const int nj = L.num_joints;
+  const int np = static_cast<int>(input.initial.size());
+  if (np < 1) throw InvalidInput("fit_joints: no pose given");
+  for (const auto& J : input.initial)
+    if (J.rows() != nj || !J.allFinite())
+      throw InvalidInput("fit_joints: every pose needs " + std::to_string(nj) + " finite initial joints");
+
+  // Initial values: shared lengths = mean over poses; directions per pose.
+  std::vector<double> length(nj, 0.0);
+  std::vector<std::vector<Eigen::Vector3d>> dir(np, std::vector<Eigen::Vector3d>(nj, Eigen::Vector3d::UnitX()));
+  std::vector<Eigen::Vector3d> root(np);
+  for (int j = 0; j < nj; ++j) {
+    if (j == L.root) continue;
+    for (int k = 0; k < np; ++k) {
+      const Eigen::Vector3d d = input.initial[k].row(j) - input.initial[k].row(L.parent[j]);
+      length[j] += d.norm() / np;
+      if (d.norm() > 0.0) dir[k][j] = d.normalized();
+    }
+    length[j] = std::max(length[j], 1e-9);
+  }
+  for (int k = 0; k < np; ++k) root[k] = input.initial[k].row(L.root).transpose();
+
+  ceres::Problem problem;
+  // Blocks [root_k, dir_k along the path] and the shared lengths along the path, with their sizes.
+  auto add_pose_blocks = [&](int k, int joint, std::vector<double*>& blocks, std::vector<int>& sizes) {
+    blocks.push_back(root[k].data());
+    sizes.push_back(3);
+    for (int s : L.path[joint]) {
+      blocks.push_back(dir[k][s].data());
+      sizes.push_back(3);
+    }
+  };
+  auto add_length_blocks = [&](int joint, std::vector<double*>& blocks, std::vector<int>& sizes) {
+    for (int s : L.path[joint]) {
+      blocks.push_back(&length[s]);
+      sizes.push_back(1);
+    }
+  };
+  // Isocurve terms.
+  for (const auto& c : input.curves) {
+    if (c.bone < 0 || c.bone >= nj || c.bone == L.root)
+      throw InvalidInput("fit_joints: a curve refers to bone " + std::to_string(c.bone) + ", which does not exist");
+    if (static_cast<int>(c.points.size()) != np) throw InvalidInput("fit_joints: a curve lacks points for some pose");
+    const int path_len = static_cast<int>(L.path[c.bone].size());
+    const Eigen::MatrixX3d p0 = subsample(c.points[0], options.max_points_per_curve);
+    if (p0.rows() == 0) continue;
+    for (int k = 1; k < np; ++k) {
+      Eigen::MatrixX3d pk = subsample(c.points[k], options.max_points_per_curve);
+      if (pk.rows() == 0) continue;
+      auto* cost = new ceres::DynamicAutoDiffCostFunction<CurveDistanceChange, 8>(
+          new CurveDistanceChange{path_len, p0, std::move(pk)});
+      std::vector<double*> blocks;
+      std::vector<int> sizes;
+      add_pose_blocks(0, c.bone, blocks, sizes);
+      add_pose_blocks(k, c.bone, blocks, sizes);
+      add_length_blocks(c.bone, blocks, sizes);
+      for (int sz : sizes) cost->AddParameterBlock(sz);
+      cost->SetNumResiduals(1);
+      problem.AddResidualBlock(cost, nullptr, blocks);
+    }
+  }
+  // Prior terms.
+  const double w = std::sqrt(options.lambda);
+  for (int k = 0; k < np; ++k)
+    for (int j = 0; j < nj; ++j) {
+      auto* cost = new ceres::DynamicAutoDiffCostFunction<StayNearInitial, 8>(
+          new StayNearInitial{static_cast<int>(L.path[j].size()), input.initial[k].row(j).transpose(), w});
+      std::vector<double*> blocks;
+      std::vector<int> sizes;
+      add_pose_blocks(k, j, blocks, sizes);
+      add_length_blocks(j, blocks, sizes);
+      for (int sz : sizes) cost->AddParameterBlock(sz);
+      cost->SetNumResiduals(3);
+      problem.AddResidualBlock(cost, nullptr, blocks);
+    }
+  for (int k = 0; k < np; ++k)
+    for (int j = 0; j < nj; ++j)
+      if (j != L.root && problem.HasParameterBlock(dir[k][j].data()))
+        problem.SetManifold(dir[k][j].data(), new ceres::SphereManifold<3>());
+  for (int j = 0; j < nj; ++j)
+    if (j != L.root && problem.HasParameterBlock(&length[j])) problem.SetParameterLowerBound(&length[j], 0, 1e-9);
+
+  ceres::Solver::Options so;
+  so.max_num_iterations = options.max_iterations;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.num_threads = options.num_threads;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+
+  FitJointsResult r;
+  r.initial_cost = summary.initial_cost;
+  r.final_cost = summary.final_cost;
+  r.iterations = static_cast<int>(summary.iterations.size());
+  r.converged = summary.termination_type == ceres::CONVERGENCE;
+  r.solver_message = summary.message;
+  r.bone_length = Eigen::VectorXd::Zero(nj);
+  for (int j = 0; j < nj; ++j)
+    if (j != L.root) r.bone_length[j] = length[j];
+  r.joints.resize(np);
+  for (int k = 0; k < np; ++k) {
+    r.joints[k].resize(nj, 3);
+    for (int j = 0; j < nj; ++j) {
+      Eigen::Vector3d p = root[k];
+      for (int s : L.path[j]) p += length[s] * dir[k][s].normalized();
+      r.joints[k].row(j) = p.transpose();
+    }
+  }
+  for (int j = 0; j < nj; ++j) {
+    if (j == L.root) continue;
+    double lo = 1e300, hi = 0.0, mean = 0.0;
+    for (int k = 0; k < np; ++k) {
+      const double len = (r.joints[k].row(j) - r.joints[k].row(L.parent[j])).norm();
+      lo = std::min(lo, len), hi = std::max(hi, len), mean += len / np;
+    }
+    if (mean > 0.0) r.max_relative_length_spread = std::max(r.max_relative_length_spread, (hi - lo) / mean);
+  }
+  return r;
+}
+
+}  // namespace hskel
