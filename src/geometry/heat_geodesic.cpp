@@ -5,6 +5,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/cotan_laplacian.h"
+#include "hskel/geometry/gradient.h"
 #include "hskel/geometry/mass_matrix.h"
 
 namespace hskel {
@@ -17,8 +18,23 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatr
   if (!(options.t_factor > 0.0)) throw InvalidInput("HeatGeodesicOptions: t_factor must be positive");
   const double h = options.t_factor * mesh.mean_edge_length();
   const double t = h * h;
-  Eigen::SparseMatrix<double> A = L * t;
-  for (int i = 0; i < mesh.num_vertices(); ++i) A.coeffRef(i, i) += vertex_area[i];
+  // The heat step uses the Laplacian with its positive off-diagonal entries (negative cotan weights of
+  // obtuse angles) dropped and the diagonal adjusted, so that M + tL is an M-matrix: its inverse is
+  // entrywise positive and the triangular solves keep the relative accuracy of the tiny values of u far from
+  // the source (u decays like exp(-d / sqrt(t)), down to 1e-50 on a horse). With the plain cotan L those
+  // values drown in round-off and the distance breaks down beyond a short radius. Only the direction of
+  // grad u is used, so the perturbation barely changes the result; the Poisson step uses the exact L.
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd diag = vertex_area;
+  for (int c = 0; c < L.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, c); it; ++it)
+      if (it.row() != it.col() && it.value() < 0.0) {
+        trip.emplace_back(it.row(), it.col(), t * it.value());
+        diag[it.row()] -= t * it.value();
+      }
+  for (int i = 0; i < mesh.num_vertices(); ++i) trip.emplace_back(i, i, diag[i]);
+  Eigen::SparseMatrix<double> A(mesh.num_vertices(), mesh.num_vertices());
+  A.setFromTriplets(trip.begin(), trip.end());
   // Unreferenced vertices have a zero row in M + tL: fix them so the system stays definite.
   std::vector<int> unreferenced;
   for (int i = 0; i < mesh.num_vertices(); ++i)
@@ -37,11 +53,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatr
   const auto& V = mesh.V();
   const auto& F = mesh.F();
   cot_.resize(F.rows(), 3);
-  face_normal_times_area2_.resize(F.rows(), 3);
   for (int f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3d p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
     const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-    face_normal_times_area2_.row(f) = n.transpose();
     const double dbl = n.norm();
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k));
@@ -70,16 +84,9 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
   const auto& V = mesh.V();
   const auto& F = mesh.F();
   Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
+  const Eigen::MatrixX3d G = face_gradient(mesh, u);
   for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d N2 = face_normal_times_area2_.row(f);
-    const double dbl = N2.norm();
-    if (!(dbl > 0.0)) continue;
-    const Eigen::Vector3d N = N2 / dbl;
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = V.row(F(f, (k + 2) % 3)) - V.row(F(f, (k + 1) % 3));  // edge opposite k
-      g += u[F(f, k)] * N.cross(e);
-    }
+    const Eigen::Vector3d g = G.row(f);
     const double gn = g.norm();
     if (!(gn > 0.0)) continue;
     const Eigen::Vector3d X = -g / gn;

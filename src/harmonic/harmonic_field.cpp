@@ -10,6 +10,7 @@
 #include "hskel/geometry/cotan_laplacian.h"
 #include "hskel/geometry/curvature.h"
 #include "hskel/geometry/mass_matrix.h"
+#include "hskel/geometry/persistent_maxima.h"
 
 namespace hskel {
 namespace {
@@ -40,15 +41,6 @@ void mark_outside_nan(const Mesh& mesh, int component, Eigen::VectorXd& x) {
   for (int i = 0; i < mesh.num_vertices(); ++i)
     if (mesh.vertex_component()[i] != component) x[i] = std::numeric_limits<double>::quiet_NaN();
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-};
 
 }  // namespace
 
@@ -92,55 +84,17 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
   if (!options.is_valid(&why)) throw InvalidInput("harmonic field options: " + why);
   check_source(mesh, source);
   const int comp = mesh.vertex_component()[source];
-  const int n = mesh.num_vertices();
-  if (p.size() != n) throw InvalidInput("find_extremities: p must have one value per vertex");
+  if (p.size() != mesh.num_vertices()) throw InvalidInput("find_extremities: p must have one value per vertex");
 
-  // Superlevel-set persistence of the maxima of p (vertices sorted by decreasing p, ties by index, which
-  // is the "simulation of simplicity" order that makes every maximum strict).
-  std::vector<int> order;
-  for (int i = 0; i < n; ++i)
-    if (mesh.vertex_component()[i] == comp) order.push_back(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return p[a] > p[b] || (p[a] == p[b] && a < b); });
-  const double pmax = p[order.front()], pmin = p[order.back()];
-  const double range = std::max(pmax - pmin, std::numeric_limits<double>::min());
-  UnionFind uf(n);
-  std::vector<int> peak(n, -1);  // per root: the vertex of its highest maximum
-  std::vector<bool> done(n, false);
-  std::vector<double> persistence(n, -1.0);
-  for (int v : order) {
-    int best = -1;
-    std::vector<int> roots;
-    for (int k = mesh.vv_offset()[v]; k < mesh.vv_offset()[v + 1]; ++k) {
-      const int u = mesh.vv_index()[k];
-      if (!done[u]) continue;
-      const int r = uf.find(u);
-      if (std::find(roots.begin(), roots.end(), r) != roots.end()) continue;
-      roots.push_back(r);
-      if (best < 0 || p[peak[r]] > p[peak[best]]) best = r;
-    }
-    done[v] = true;
-    if (best < 0) {
-      peak[v] = v;  // a new maximum is born
-      continue;
-    }
-    for (int r : roots)
-      if (r != best) {
-        persistence[peak[r]] = (p[peak[r]] - p[v]) / range;  // the lower peak dies at v
-        uf.parent[r] = best;
-      }
-    uf.parent[v] = best;
-  }
-  persistence[order.front()] = 1.0;
-
-  std::vector<int> candidates;
-  for (int v : order)
-    if (persistence[v] >= options.min_persistence && v != source) candidates.push_back(v);
+  std::vector<PersistentMaximum> candidates;
+  for (const auto& m : persistent_maxima(mesh, p, comp, options.min_persistence))
+    if (m.vertex != source) candidates.push_back(m);
 
   const Eigen::VectorXd from_source = geodesic.distance({source});
   const double radius = options.cluster_radius * std::sqrt(ops.vertex_area.sum());
   std::vector<Extremity> kept;
   std::vector<Eigen::VectorXd> kept_distance;
-  for (int v : candidates) {  // decreasing p
+  for (const auto& [v, persistence] : candidates) {  // decreasing p
     bool merged = false;
     for (const auto& d : kept_distance)
       if (d[v] < radius) merged = true;
@@ -148,7 +102,7 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
     Extremity e;
     e.vertex = v;
     e.poisson = p[v];
-    e.persistence = persistence[v];
+    e.persistence = persistence;
     e.geodesic = from_source[v];
     kept.push_back(e);
     if (options.cluster_radius > 0.0) kept_distance.push_back(geodesic.distance({v}));
@@ -234,8 +188,9 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   const HeatGeodesicSolver geodesic(mesh, r.operators.L, r.operators.vertex_area, options.geodesic);
   r.extremities = find_extremities(mesh, r.operators, r.poisson, source, geodesic, options);
   r.seconds_extremities = seconds_since(t0);
-  reporter.info(std::to_string(r.extremities.size()) + " extremities in " +
-                std::to_string(r.extremities.empty() ? 0 : r.extremities.back().symmetry_group + 1) +
+  int groups = 0;
+  for (const auto& e : r.extremities) groups = std::max(groups, e.symmetry_group + 1);
+  reporter.info(std::to_string(r.extremities.size()) + " extremities in " + std::to_string(groups) +
                 " symmetry groups");
   reporter.progress("harmonic", 0.75);
 

@@ -40,7 +40,6 @@ class HeatGeodesicSolver {
   std::unique_ptr<CholeskySolver> heat_, poisson_;
   std::vector<int> pins_;               // one vertex per component for the Poisson solve
   Eigen::MatrixX3d cot_;                // #F by 3: 1/2 cot of the angle at each corner
-  Eigen::MatrixX3d face_normal_times_area2_;  // #F by 3: (v1-v0)x(v2-v0)
 };
 
 // One-call form: builds L, M and the solver, returns the distance from `source`.

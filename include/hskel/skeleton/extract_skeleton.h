@@ -1,0 +1,96 @@
+// Skeleton extraction from example poses (SPEC stages 1-7, paper §3). `extract_skeleton` runs:
+//   1. source point on every pose (map_source.h)                                        timings.map_source
+//   2. the reference's boundary constraints, the same on every pose, extremities matched  timings.harmonic
+//   3. harmonic function per pose
+//   4. Reeb graph per pose, its key-node tree, the topological filter (skeleton_tree.h)   timings.reeb
+//   5. isocurve correspondence by isovalue and branch, refined by ∫K dl in a window      timings.joints
+//   6. joints: local maxima of D(i) = max_k |∫H/∫dl (pose k) - ∫H/∫dl (reference)| along each branch, shared
+//      by symmetric branches; key nodes (source end, junctions, tips) are joints; angle filter
+//   7. refinement with equal bone lengths (fit_joints.h)                                  timings.optimise
+// Poses with different triangulations are never assumed to correspond vertex by vertex, except through the
+// identical-connectivity fast path, which is checked.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "hskel/core/reporter.h"
+#include "hskel/harmonic/harmonic_field.h"
+#include "hskel/mesh/mesh.h"
+#include "hskel/reeb/reeb_graph.h"
+#include "hskel/skeleton/fit_joints.h"
+#include "hskel/skeleton/map_source.h"
+
+namespace hskel {
+
+struct ExtractOptions {
+  int reference = 0;                      // index of the reference pose
+  HarmonicFieldOptions harmonic;          // boundary constraints (on the reference)
+  MapSourceOptions map_source;
+  ReebGraphOptions reeb;                  // num_levels = 200 by default
+  // Extremity matching (different triangulations): largest accepted relative mismatch of the geodesic
+  // distance to the source and of the distance descriptor.
+  double max_extremity_mismatch = 0.35;
+  // Isocurve correspondence: search +-curvature_window uniform levels for the best ∫K dl match.
+  int curvature_window = 2;
+  // Joint detection on D(i): moving-average half width, levels ignored at each branch end, smallest gap
+  // between two joints of a branch (levels), and the fraction of the largest D a maximum must reach.
+  int smoothing = 2;
+  int end_margin = 4;
+  int suppression = 10;
+  double joint_threshold = 0.2;
+  // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
+  double angle_threshold_degrees = 160.0;
+  bool refine = true;                     // stage 7
+  FitJointsOptions fit;
+
+  bool is_valid(std::string* why) const;
+};
+
+struct ExtractedJoint {
+  std::string name;
+  int parent = -1;        // joint index, -1 for the root
+  std::string kind;       // "root", "junction", "joint", "tip"
+  int branch = -1;        // canonical branch it lies on (its far end for junctions and tips)
+  double isovalue = 0.0;  // value of f at the joint's isocurve (reference pose)
+};
+
+struct PoseReport {
+  int source_vertex = -1;
+  std::string source_method;
+  double source_error = 0.0;            // relative descriptor error of the mapped source
+  std::vector<int> extremity_vertices;  // constraint vertices, in the reference's order
+  double extremity_mismatch = 0.0;      // largest relative mismatch of the matched extremities
+  int reeb_nodes = 0, reeb_key_nodes = 0, reeb_loops = 0;
+  int contracted_branches = 0;          // removed by the topological filter
+  int excluded_vertices = 0;            // vertices outside the source's component (small shells)
+};
+
+struct ExtractTimings {
+  double map_source = 0, harmonic = 0, reeb = 0, joints = 0, optimise = 0, total = 0;
+};
+
+struct ExtractResult {
+  std::vector<ExtractedJoint> joints;
+  std::vector<Eigen::MatrixX3d> positions;          // per pose, #J by 3, after refinement
+  std::vector<Eigen::MatrixX3d> initial_positions;  // per pose, #J by 3, on the Reeb graph
+  Eigen::VectorXd bone_length;                      // per joint: bone to its parent (0 for the root)
+  double bone_length_spread = 0.0;                  // max over bones of (max - min) / mean across poses
+  std::vector<Extremity> constraints;               // the reference's boundary constraints
+  std::vector<std::vector<int>> branches;           // canonical branches by leaf set (extremity indices)
+  std::vector<int> branch_parent;
+  std::vector<PoseReport> poses;
+  std::vector<ReebGraph> reeb;                      // per pose
+  std::vector<Eigen::VectorXd> f;                   // per pose harmonic function
+  FitJointsResult fit;
+  ExtractTimings timings;
+};
+
+// poses: N >= 2 meshes of one character; source_vertex: on poses[options.reference]. Throws InvalidInput
+// (bad options, fewer than 2 poses, a pose whose extremities cannot be matched: the message names the
+// pose), SolverFailure.
+ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex,
+                               const ExtractOptions& options = {}, const Reporter& reporter = silent_reporter());
+
+}  // namespace hskel

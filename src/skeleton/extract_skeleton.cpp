@@ -1,0 +1,467 @@
+#include "hskel/skeleton/extract_skeleton.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "hskel/core/error.h"
+#include "hskel/skeleton/match_extremities.h"
+#include "hskel/skeleton/pose_geometry.h"
+#include "hskel/skeleton/skeleton_tree.h"
+
+namespace hskel {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string pose_name(int k) { return "pose " + std::to_string(k); }
+
+// One corresponding isocurve along a canonical branch: the Reeb node in every pose.
+struct Correspondence {
+  int uniform_index = -1;   // of the reference's curve
+  std::vector<int> node;    // per pose
+};
+
+const Isocurve& curve_of(const ReebGraph& g, int node) {
+  const ReebNode& n = g.nodes[node];
+  return g.levels[n.level].curves[n.curve];
+}
+
+double mean_H(const Isocurve& c) { return c.length > 0.0 ? c.integral_H / c.length : 0.0; }
+
+Eigen::Vector3d node_position(const ReebGraph& g, int node) {
+  const ReebNode& n = g.nodes[node];
+  return n.kind == ReebNodeKind::isocurve ? curve_of(g, node).center : n.position;
+}
+
+// Interior isocurve nodes of a branch that lie on uniform levels: uniform index -> node.
+std::map<int, int> uniform_nodes(const ReebGraph& g, const SkeletonBranch& b) {
+  std::map<int, int> out;
+  for (size_t i = 1; i + 1 < b.nodes.size(); ++i) {
+    const ReebNode& n = g.nodes[b.nodes[i]];
+    if (n.kind != ReebNodeKind::isocurve) continue;
+    const int u = g.levels[n.level].uniform_index;
+    if (u >= 0) out[u] = b.nodes[i];
+  }
+  return out;
+}
+
+// Local maxima of the smoothed sequence D (SPEC "Joints from D(i)"): away from the ends, above the threshold,
+// the largest within +-suppression.
+std::vector<int> local_maxima(const std::vector<double>& Ds, int margin, int suppression, double threshold) {
+  std::vector<int> out;
+  const int T = static_cast<int>(Ds.size());
+  for (int t = margin; t < T - margin; ++t) {
+    if (!(Ds[t] >= threshold) || Ds[t] <= 0.0) continue;
+    bool is_max = true;
+    for (int s = std::max(0, t - suppression); s <= std::min(T - 1, t + suppression) && is_max; ++s)
+      if (Ds[s] > Ds[t] || (Ds[s] == Ds[t] && s < t)) is_max = false;
+    if (is_max) out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<double> smooth(const std::vector<double>& D, int half) {
+  std::vector<double> out(D.size(), 0.0);
+  const int T = static_cast<int>(D.size());
+  for (int t = 0; t < T; ++t) {
+    double s = 0.0;
+    int n = 0;
+    for (int u = std::max(0, t - half); u <= std::min(T - 1, t + half); ++u) s += D[u], ++n;
+    out[t] = s / n;
+  }
+  return out;
+}
+
+// A joint under construction: its position along its branch and per pose.
+struct JointSpec {
+  std::string kind;
+  int branch = -1;
+  int t = -1;               // index into the branch's correspondences (-1: none, e.g. a junction)
+  int parent = -1;          // index into the spec list
+  double isovalue = 0.0;
+  std::vector<Eigen::Vector3d> position;  // per pose
+  bool removed = false;
+};
+
+double bone_angle_degrees(const Eigen::Vector3d& parent, const Eigen::Vector3d& joint, const Eigen::Vector3d& child) {
+  const Eigen::Vector3d a = parent - joint, b = child - joint;
+  const double c = a.dot(b) / std::max(a.norm() * b.norm(), 1e-300);
+  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+bool ExtractOptions::is_valid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  std::string sub;
+  if (!harmonic.is_valid(&sub)) return fail("harmonic: " + sub);
+  if (!map_source.is_valid(&sub)) return fail("map_source: " + sub);
+  if (!reeb.is_valid(&sub)) return fail("reeb: " + sub);
+  if (!fit.is_valid(&sub)) return fail("fit: " + sub);
+  if (reference < 0) return fail("reference must be >= 0");
+  if (!(max_extremity_mismatch > 0.0)) return fail("max_extremity_mismatch must be > 0");
+  if (curvature_window < 0 || smoothing < 0 || end_margin < 0 || suppression < 1)
+    return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression >= 1");
+  if (!(joint_threshold >= 0.0 && joint_threshold <= 1.0)) return fail("joint_threshold must be in [0, 1]");
+  if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
+    return fail("angle_threshold_degrees must be in (0, 180]");
+  return true;
+}
+
+ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex, const ExtractOptions& options,
+                               const Reporter& reporter) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InvalidInput("extract options: " + why);
+  const int N = static_cast<int>(poses.size());
+  if (N < 2) throw InvalidInput("skeleton extraction needs at least 2 poses, got " + std::to_string(N));
+  const int R = options.reference;
+  if (R >= N) throw InvalidInput("reference pose " + std::to_string(R) + " does not exist (" + std::to_string(N) +
+                                 " poses)");
+  for (int k = 0; k < N; ++k)
+    if (!poses[k]) throw InvalidInput(pose_name(k) + " is null");
+  const Mesh& ref_mesh = *poses[R];
+  if (source_vertex < 0 || source_vertex >= ref_mesh.num_vertices())
+    throw InvalidInput("source vertex " + std::to_string(source_vertex) + " is out of range for the reference (" +
+                       std::to_string(ref_mesh.num_vertices()) + " vertices)");
+  const auto t_total = Clock::now();
+  ExtractResult res;
+  res.poses.resize(N);
+
+  // Operators and factorisations, once per pose.
+  auto t0 = Clock::now();
+  std::vector<PoseGeometry> geo(N);
+  for (int k = 0; k < N; ++k) {
+    geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic);
+    reporter.progress("operators", (k + 1.0) / N);
+  }
+  res.timings.harmonic += seconds_since(t0);
+  if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
+    reporter.warn("the source vertex is not on the reference's largest component");
+
+  // 1. Source on every pose.
+  t0 = Clock::now();
+  for (int k = 0; k < N; ++k) {
+    PoseReport& pr = res.poses[k];
+    if (k == R) {
+      pr.source_vertex = source_vertex;
+      pr.source_method = "given";
+      continue;
+    }
+    const SourceMatch m = map_source(geo[R], source_vertex, geo[k], options.map_source);
+    pr.source_vertex = m.vertex;
+    pr.source_method = m.method;
+    pr.source_error = m.descriptor_error;
+    reporter.progress("map source", (k + 1.0) / N);
+  }
+  res.timings.map_source = seconds_since(t0);
+
+  // 2-3. The reference's constraints, matched on every pose; harmonic function per pose.
+  t0 = Clock::now();
+  {
+    const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.harmonic.solver);
+    res.constraints = find_extremities(ref_mesh, geo[R].ops, p, source_vertex, *geo[R].geodesic, options.harmonic);
+  }
+  if (res.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
+  {
+    int groups = 0;
+    for (const auto& e : res.constraints) groups = std::max(groups, e.symmetry_group + 1);
+    reporter.info("reference: " + std::to_string(res.constraints.size()) + " extremities in " +
+                  std::to_string(groups) + " symmetry groups");
+  }
+  res.f.resize(N);
+  for (int k = 0; k < N; ++k) {
+    PoseReport& pr = res.poses[k];
+    const Mesh& m = *poses[k];
+    for (int c : m.vertex_component()) pr.excluded_vertices += c != m.vertex_component()[pr.source_vertex];
+    if (k == R || same_connectivity(ref_mesh, m)) {
+      for (const auto& e : res.constraints) pr.extremity_vertices.push_back(e.vertex);
+    } else {
+      const ExtremityMatch em = match_extremities(geo[R], source_vertex, res.constraints, geo[k], pr.source_vertex,
+                                                  options.harmonic, options.max_extremity_mismatch, pose_name(k),
+                                                  options.map_source.quantiles);
+      pr.extremity_vertices = em.vertices;
+      pr.extremity_mismatch = em.max_mismatch;
+      if (em.mirror_swaps > 0)
+        reporter.debug(pose_name(k) + ": " + std::to_string(em.mirror_swaps) + " mirror pair(s) swapped");
+    }
+    std::vector<Extremity> cons = res.constraints;
+    for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
+    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic.solver);
+    if (pr.excluded_vertices > 0)
+      reporter.warn(pose_name(k) + ": " + std::to_string(pr.excluded_vertices) +
+                    " vertices on other components (small shells) are left out of the skeleton");
+    reporter.progress("harmonic", (k + 1.0) / N);
+  }
+  res.timings.harmonic += seconds_since(t0);
+
+  // 4. Reeb graphs, trees, topological filter.
+  t0 = Clock::now();
+  res.reeb.resize(N);
+  std::vector<SkeletonTree> trees(N);
+  for (int k = 0; k < N; ++k) {
+    res.reeb[k] = reeb_graph(*poses[k], res.f[k], geo[k].ops.mean_curvature, geo[k].ops.gaussian_curvature,
+                             options.reeb);
+    const ReebGraph& g = res.reeb[k];
+    res.poses[k].reeb_nodes = static_cast<int>(g.nodes.size());
+    res.poses[k].reeb_key_nodes = static_cast<int>(g.key_nodes.size());
+    res.poses[k].reeb_loops = g.num_loops;
+    trees[k] = skeleton_tree(g, res.poses[k].source_vertex, res.poses[k].extremity_vertices);
+    if (trees[k].dropped_loops > 0)
+      reporter.warn(pose_name(k) + ": the Reeb graph has " + std::to_string(trees[k].dropped_loops) +
+                    " loop(s) (a handle, genus > 0); the branch closing each loop is left out of the skeleton");
+    reporter.progress("reeb graph", (k + 1.0) / N);
+  }
+  const std::vector<std::vector<int>> keep = consensus_leaf_sets(trees);
+  if (keep.empty() || keep.front().size() != res.constraints.size())
+    throw SolverFailure("the poses' Reeb graphs share no common branch structure");
+  for (int k = 0; k < N; ++k) {
+    res.poses[k].contracted_branches = static_cast<int>(trees[k].branches.size() - keep.size());
+    trees[k] = filter_tree(trees[k], keep);
+  }
+  res.branches = keep;
+  for (const auto& b : trees[R].branches) res.branch_parent.push_back(b.parent);
+  res.timings.reeb = seconds_since(t0);
+
+  // 5. Isocurve correspondence along every canonical branch.
+  t0 = Clock::now();
+  const int NB = static_cast<int>(keep.size());
+  std::vector<std::vector<Correspondence>> corr(NB);
+  for (int b = 0; b < NB; ++b) {
+    std::vector<std::map<int, int>> un(N);
+    for (int k = 0; k < N; ++k) un[k] = uniform_nodes(res.reeb[k], trees[k].branches[b]);
+    for (const auto& [u, node0] : un[R]) {
+      Correspondence c;
+      c.uniform_index = u;
+      c.node.assign(N, -1);
+      c.node[R] = node0;
+      const double K0 = curve_of(res.reeb[R], node0).integral_K;
+      bool complete = true;
+      for (int k = 0; k < N && complete; ++k) {
+        if (k == R) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for (int w = -options.curvature_window; w <= options.curvature_window; ++w) {
+          auto it = un[k].find(u + w);
+          if (it == un[k].end()) continue;
+          // Prefer the same level; move only when ∫K dl matches clearly better.
+          const double d = std::abs(curve_of(res.reeb[k], it->second).integral_K - K0) * (1.0 + 0.1 * std::abs(w));
+          if (d < best) best = d, c.node[k] = it->second;
+        }
+        complete = c.node[k] >= 0;
+      }
+      if (complete) corr[b].push_back(std::move(c));
+    }
+  }
+
+  // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
+  std::vector<std::vector<double>> Ds(NB);
+  double Dmax = 0.0;
+  for (int b = 0; b < NB; ++b) {
+    std::vector<double> D(corr[b].size(), 0.0);
+    for (size_t t = 0; t < corr[b].size(); ++t) {
+      const double h0 = mean_H(curve_of(res.reeb[R], corr[b][t].node[R]));
+      for (int k = 0; k < N; ++k)
+        if (k != R) D[t] = std::max(D[t], std::abs(mean_H(curve_of(res.reeb[k], corr[b][t].node[k])) - h0));
+    }
+    Ds[b] = smooth(D, options.smoothing);
+    for (double d : Ds[b]) Dmax = std::max(Dmax, d);
+  }
+  // Symmetric leaf branches: their extremities share a symmetry group.
+  std::vector<int> sym_class(NB, -1);
+  {
+    std::map<int, std::vector<int>> by_group;
+    for (int b = 0; b < NB; ++b)
+      if (keep[b].size() == 1) by_group[res.constraints[keep[b][0]].symmetry_group].push_back(b);
+    int c = 0;
+    for (const auto& [g, members] : by_group) {
+      for (int b : members) sym_class[b] = c;
+      ++c;
+    }
+  }
+  std::vector<std::vector<int>> candidates(NB);  // uniform indices of joints per branch
+  std::set<int> done_class;
+  for (int b = 0; b < NB; ++b) {
+    std::vector<int> members{b};
+    if (sym_class[b] >= 0) {
+      if (done_class.count(sym_class[b])) continue;
+      done_class.insert(sym_class[b]);
+      members.clear();
+      for (int c = 0; c < NB; ++c)
+        if (sym_class[c] == sym_class[b]) members.push_back(c);
+    }
+    // Combined D over the members at each uniform index of the first member.
+    std::map<int, double> combined;
+    std::map<int, int> count;
+    for (int m : members)
+      for (size_t t = 0; t < corr[m].size(); ++t) {
+        const int u = corr[m][t].uniform_index;
+        combined[u] = std::max(combined[u], Ds[m][t]);
+        ++count[u];
+      }
+    std::vector<int> us;
+    std::vector<double> seq;
+    for (const auto& [u, d] : combined)
+      if (count[u] == static_cast<int>(members.size())) us.push_back(u), seq.push_back(d);
+    for (int t : local_maxima(seq, options.end_margin, options.suppression, options.joint_threshold * Dmax))
+      for (int m : members) candidates[m].push_back(us[t]);
+  }
+
+  // Joint specs: root, then per branch (parents first) its candidates and its far end.
+  std::vector<JointSpec> spec;
+  auto centre_at = [&](int b, int t) {
+    std::vector<Eigen::Vector3d> p(N);
+    for (int k = 0; k < N; ++k) p[k] = curve_of(res.reeb[k], corr[b][t].node[k]).center;
+    return p;
+  };
+  std::vector<int> end_joint(NB, -1);
+  for (int b = 0; b < NB; ++b) {
+    if (corr[b].empty())
+      throw SolverFailure("branch " + std::to_string(b) + " has no isocurve common to every pose; use more levels");
+    int parent;
+    if (trees[R].branches[b].parent < 0) {
+      JointSpec root;
+      root.kind = "root";
+      root.branch = b;
+      root.t = 0;
+      root.position = centre_at(b, 0);
+      root.isovalue = res.reeb[R].nodes[corr[b][0].node[R]].value;
+      spec.push_back(root);
+      parent = 0;
+    } else {
+      parent = end_joint[trees[R].branches[b].parent];
+    }
+    const bool leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
+                                   [&](const SkeletonBranch& c) { return c.parent == b; });
+    const int T = static_cast<int>(corr[b].size());
+    for (int u : candidates[b]) {
+      int t = 0;
+      while (t < T && corr[b][t].uniform_index != u) ++t;
+      if (t >= T || (leaf && t >= T - 1)) continue;
+      JointSpec j;
+      j.kind = "joint";
+      j.branch = b;
+      j.t = t;
+      j.parent = parent;
+      j.position = centre_at(b, t);
+      j.isovalue = res.reeb[R].nodes[corr[b][t].node[R]].value;
+      spec.push_back(j);
+      parent = static_cast<int>(spec.size()) - 1;
+    }
+    JointSpec end;
+    end.branch = b;
+    end.parent = parent;
+    if (leaf) {
+      end.kind = "tip";
+      end.t = T - 1;
+      end.position = centre_at(b, T - 1);
+      end.isovalue = res.reeb[R].nodes[corr[b][T - 1].node[R]].value;
+    } else {
+      end.kind = "junction";
+      end.t = T;  // beyond the last isocurve of the branch
+      end.position.resize(N);
+      for (int k = 0; k < N; ++k) end.position[k] = node_position(res.reeb[k], trees[k].branches[b].nodes.back());
+      end.isovalue = res.reeb[R].nodes[trees[R].branches[b].nodes.back()].value;
+    }
+    spec.push_back(end);
+    end_joint[b] = static_cast<int>(spec.size()) - 1;
+  }
+
+  // Angle filter: drop the straightest valence-2 joint while its smallest angle over all poses exceeds the
+  // threshold.
+  for (;;) {
+    std::vector<int> children(spec.size(), 0), child_of(spec.size(), -1);
+    for (size_t j = 0; j < spec.size(); ++j)
+      if (!spec[j].removed && spec[j].parent >= 0) ++children[spec[j].parent], child_of[spec[j].parent] = static_cast<int>(j);
+    int worst = -1;
+    double worst_angle = options.angle_threshold_degrees;
+    for (size_t j = 0; j < spec.size(); ++j) {
+      if (spec[j].removed || spec[j].kind != "joint" || children[j] != 1) continue;
+      double smallest = 180.0;
+      for (int k = 0; k < N; ++k)
+        smallest = std::min(smallest, bone_angle_degrees(spec[spec[j].parent].position[k], spec[j].position[k],
+                                                         spec[child_of[j]].position[k]));
+      if (smallest > worst_angle) worst_angle = smallest, worst = static_cast<int>(j);
+    }
+    if (worst < 0) break;
+    spec[worst].removed = true;
+    for (auto& s : spec)
+      if (s.parent == worst) s.parent = spec[worst].parent;
+  }
+
+  // Final joint list.
+  std::vector<int> new_index(spec.size(), -1);
+  for (size_t j = 0; j < spec.size(); ++j)
+    if (!spec[j].removed) new_index[j] = static_cast<int>(res.joints.size()), res.joints.push_back({});
+  res.initial_positions.assign(N, Eigen::MatrixX3d(res.joints.size(), 3));
+  std::map<std::string, int> counter;
+  for (size_t j = 0; j < spec.size(); ++j) {
+    if (spec[j].removed) continue;
+    ExtractedJoint& J = res.joints[new_index[j]];
+    J.kind = spec[j].kind;
+    J.branch = spec[j].branch;
+    J.parent = spec[j].parent >= 0 ? new_index[spec[j].parent] : -1;
+    J.isovalue = spec[j].isovalue;
+    J.name = J.kind == "root" ? "root" : J.kind + "_" + std::to_string(counter[J.kind]++);
+    for (int k = 0; k < N; ++k) res.initial_positions[k].row(new_index[j]) = spec[j].position[k].transpose();
+  }
+  res.timings.joints = seconds_since(t0);
+
+  // 7. Refinement: every corresponding isocurve belongs to the bone whose isovalue interval holds it.
+  t0 = Clock::now();
+  FitJointsInput fin;
+  for (const auto& J : res.joints) fin.parent.push_back(J.parent);
+  fin.initial = res.initial_positions;
+  for (int b = 0; b < NB; ++b) {
+    // Joints along b in order, with their position index t.
+    std::vector<std::pair<int, int>> chain;  // (t, final joint index)
+    for (size_t j = 0; j < spec.size(); ++j)
+      if (!spec[j].removed && spec[j].branch == b && spec[j].kind != "root") chain.emplace_back(spec[j].t, new_index[j]);
+    std::sort(chain.begin(), chain.end());
+    for (size_t t = 0; t < corr[b].size(); ++t) {
+      int bone = -1;
+      for (const auto& [tj, j] : chain)
+        if (tj >= static_cast<int>(t)) {
+          bone = j;
+          break;
+        }
+      if (bone < 0 || res.joints[bone].parent < 0) continue;
+      FitJointsInput::Curve c;
+      c.bone = bone;
+      for (int k = 0; k < N; ++k) c.points.push_back(curve_of(res.reeb[k], corr[b][t].node[k]).points);
+      fin.curves.push_back(std::move(c));
+    }
+  }
+  if (options.refine) {
+    res.fit = fit_joints(fin, options.fit);
+    res.positions = res.fit.joints;
+    res.bone_length = res.fit.bone_length;
+    res.bone_length_spread = res.fit.max_relative_length_spread;
+  } else {
+    res.positions = res.initial_positions;
+    res.bone_length = Eigen::VectorXd::Zero(res.joints.size());
+    for (size_t j = 0; j < res.joints.size(); ++j) {
+      if (res.joints[j].parent < 0) continue;
+      double lo = 1e300, hi = 0.0, mean = 0.0;
+      for (int k = 0; k < N; ++k) {
+        const double l = (res.positions[k].row(j) - res.positions[k].row(res.joints[j].parent)).norm();
+        lo = std::min(lo, l), hi = std::max(hi, l), mean += l / N;
+      }
+      res.bone_length[j] = mean;
+      if (mean > 0.0) res.bone_length_spread = std::max(res.bone_length_spread, (hi - lo) / mean);
+    }
+  }
+  res.timings.optimise = seconds_since(t0);
+  res.timings.total = seconds_since(t_total);
+  reporter.info(std::to_string(res.joints.size()) + " joints, " + std::to_string(NB) + " branches, bone-length spread " +
+                std::to_string(res.bone_length_spread));
+  return res;
+}
+
+}  // namespace hskel

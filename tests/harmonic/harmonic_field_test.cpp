@@ -1,0 +1,114 @@
+// Harmonic field (SPEC stages 2-3) on shapes with known extremities: the synthetic figure (limb tips known
+// exactly) and the Sumner horse.
+#include "hskel/harmonic/harmonic_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "hskel/core/error.h"
+#include "hskel/io/read_mesh.h"
+#include "hskel/synth/synthetic_figure.h"
+#include "test_support.h"
+
+namespace hskel {
+namespace {
+
+const SyntheticFigure& figure() {
+  static const SyntheticFigure fig = [] {
+    SyntheticFigureOptions o;
+    o.num_poses = 3;
+    o.cell_size = 0.035;
+    return synthetic_figure(o);
+  }();
+  return fig;
+}
+
+TEST(HarmonicField, PoissonExtremaLandOnLimbTips) {
+  const SyntheticFigure& fig = figure();
+  for (size_t k = 0; k < fig.poses.size(); ++k) {
+    const SyntheticPose& pose = fig.poses[k];
+    const HarmonicFieldResult r = harmonic_field(pose.mesh, pose.source_vertex);
+    const double diag = pose.mesh.bbox_diagonal();
+    // tips: head tip (the source) first, then one per limb.
+    ASSERT_EQ(r.extremities.size(), static_cast<size_t>(pose.tips.rows() - 1)) << "pose " << k;
+    for (int t = 1; t < pose.tips.rows(); ++t) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& e : r.extremities)
+        nearest = std::min(nearest, (pose.mesh.V().row(e.vertex) - pose.tips.row(t)).norm());
+      EXPECT_LT(nearest, 0.03 * diag) << "pose " << k << " tip " << fig.tip_names[t];
+    }
+  }
+}
+
+TEST(HarmonicField, NormalisedWithMaximumPrincipleAndSymmetricValues) {
+  const SyntheticPose& pose = figure().poses[0];  // the rest pose is mirror-symmetric
+  const HarmonicFieldResult r = harmonic_field(pose.mesh, pose.source_vertex);
+  EXPECT_EQ(r.f[pose.source_vertex], 0.0);
+  EXPECT_GE(r.f.minCoeff(), -1e-12);
+  EXPECT_LE(r.f.maxCoeff(), 1.0 + 1e-12);
+  double vmax = 0.0;
+  for (const auto& e : r.extremities) {
+    EXPECT_DOUBLE_EQ(r.f[e.vertex], e.value);
+    vmax = std::max(vmax, e.value);
+  }
+  EXPECT_DOUBLE_EQ(vmax, 1.0);
+  // Left and right limbs of a symmetric figure fall in the same symmetry group and share one value.
+  std::map<int, int> group_size;
+  for (const auto& e : r.extremities) ++group_size[e.symmetry_group];
+  for (const auto& [g, n] : group_size) EXPECT_EQ(n, 2) << "group " << g;
+  // The field is harmonic: L f vanishes away from the constraints.
+  const Eigen::VectorXd Lf = r.operators.L * r.f;
+  std::vector<bool> fixed(pose.mesh.num_vertices(), false);
+  fixed[pose.source_vertex] = true;
+  for (const auto& e : r.extremities) fixed[e.vertex] = true;
+  for (int i = 0; i < pose.mesh.num_vertices(); ++i)
+    if (!fixed[i]) EXPECT_NEAR(Lf[i], 0.0, 1e-9);
+}
+
+TEST(HarmonicField, SecondComponentGetsNaNAndWarning) {
+  const Mesh a = test::icosphere(3);
+  Eigen::MatrixX3d V(a.num_vertices() * 2, 3);
+  V << a.V(), a.V().array() * 0.1 + 3.0;
+  Eigen::MatrixX3i F(a.num_faces() * 2, 3);
+  F << a.F(), a.F().array() + a.num_vertices();
+  const Mesh m(V, F);
+  int warnings = 0;
+  Reporter rep;
+  rep.on_log = [&](LogLevel l, const std::string&) { warnings += l == LogLevel::warning; };
+  const HarmonicFieldResult r = harmonic_field(m, 0, {}, rep);
+  EXPECT_GE(warnings, 1);
+  EXPECT_TRUE(std::isnan(r.f[a.num_vertices() + 3]));
+  EXPECT_TRUE(std::isfinite(r.f[5]));
+  // The sphere's only persistent maximum of p is (near) the antipode of the source.
+  ASSERT_EQ(r.extremities.size(), 1u);
+  EXPECT_LT(m.V().row(r.extremities[0].vertex).dot(m.V().row(0)), -0.9);
+}
+
+TEST(HarmonicField, BadInputThrows) {
+  const Mesh m = test::icosphere(2);
+  EXPECT_THROW(harmonic_field(m, -1), InvalidInput);
+  EXPECT_THROW(harmonic_field(m, m.num_vertices()), InvalidInput);
+  HarmonicFieldOptions o;
+  o.min_persistence = 2.0;
+  EXPECT_THROW(harmonic_field(m, 0, o), InvalidInput);
+  EXPECT_THROW(harmonic_function(m, mesh_operators(m).L, 0, {}), InvalidInput);
+}
+
+TEST(HarmonicField, SumnerHorseFeetAndTail) {
+  HSKEL_REQUIRE_SHARED(path, "sumner-deftransfer/horse-poses/horse-poses.obj");
+  const Mesh m = read_mesh(path);
+  int nose = 0;
+  m.V().col(2).maxCoeff(&nose);  // y up, +z forward in this data set
+  const HarmonicFieldResult r = harmonic_field(m, nose);
+  // Four hooves (lowest points, y ~ 0) and the tail must be among the extremities.
+  int low = 0;
+  for (const auto& e : r.extremities) low += m.V()(e.vertex, 1) < 0.1;
+  EXPECT_EQ(low, 4);
+  EXPECT_GE(r.extremities.size(), 5u);
+  EXPECT_LE(r.extremities.size(), 8u);
+}
+
+}  // namespace
+}  // namespace hskel
