@@ -16,6 +16,10 @@
 #include "hskel/harmonic/harmonic_field.h"
 #include "hskel/io/read_mesh.h"
 #include "hskel/io/write_mesh.h"
+#include "hskel/io/write_skeleton.h"
+#include "hskel/skeleton/extract_skeleton.h"
+#include "hskel/skeleton/map_source.h"
+#include "hskel/skeleton/pose_geometry.h"
 #include "hskel/synth/synthetic_figure.h"
 #ifdef HSKEL_HAVE_CGAL
 #include "hskel/remesh/isotropic_remesh.h"
@@ -39,7 +43,10 @@ hskel::Reporter make_reporter(bool verbose) {
     }
   };
   r.on_progress = [verbose](const std::string& stage, double fraction) {
-    if (verbose) spdlog::debug("[{}] {:.0f}%", stage, 100.0 * fraction);
+    if (verbose)
+      spdlog::debug("[{}] {:.0f}%", stage, 100.0 * fraction);
+    else if (fraction >= 1.0)
+      spdlog::info("{}: done", stage);
   };
   return r;
 }
@@ -118,6 +125,35 @@ void print_harmonic_summary(const hskel::Mesh& mesh, const hskel::HarmonicFieldR
               r.seconds_operators + r.seconds_poisson + r.seconds_extremities + r.seconds_harmonic);
 }
 
+// Runs `extract` on files already read; prints the one-screen summary and writes DIR.
+int run_extract(const std::vector<std::string>& files, const std::vector<hskel::Mesh>& meshes, int source,
+                const hskel::ExtractOptions& opts, const std::string& out_dir, double read_seconds,
+                const hskel::Reporter& reporter) {
+  std::vector<const hskel::Mesh*> ptr;
+  for (const auto& m : meshes) ptr.push_back(&m);
+  const auto r = hskel::extract_skeleton(ptr, source, opts, reporter);
+  std::filesystem::create_directories(out_dir);
+  hskel::write_skeleton_json((std::filesystem::path(out_dir) / "skeleton.json").string(), r, files, opts,
+                             {{"read", read_seconds}});
+  hskel::write_skeleton_inspection(out_dir, r);
+  std::printf("skeleton of %zu poses -> %s/skeleton.json\n", files.size(), out_dir.c_str());
+  std::printf("  %zu joints, %zu bones, %zu branches; %zu extremities\n", r.joints.size(),
+              r.joints.empty() ? 0 : r.joints.size() - 1, r.branches.size(), r.constraints.size());
+  for (size_t k = 0; k < r.poses.size(); ++k) {
+    const auto& p = r.poses[k];
+    std::printf("  pose %2zu: %6d faces, source %6d (%s, error %.3f), Reeb %d nodes/%d key, %d contracted\n", k,
+                meshes[k].num_faces(), p.source_vertex, p.source_method.c_str(), p.source_error, p.reeb_nodes,
+                p.reeb_key_nodes, p.contracted_branches);
+  }
+  std::printf("  bone-length spread across poses: %.3g (relative); optimiser: %s, cost %.4g -> %.4g in %d iterations\n",
+              r.bone_length_spread, r.fit.converged ? "converged" : "stopped", r.fit.initial_cost, r.fit.final_cost,
+              r.fit.iterations);
+  std::printf("  seconds: read %.3f  map source %.3f  harmonic %.3f  Reeb graph %.3f  joints %.3f  optimise %.3f  total %.3f\n",
+              read_seconds, r.timings.map_source, r.timings.harmonic, r.timings.reeb, r.timings.joints,
+              r.timings.optimise, r.timings.total);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,6 +182,33 @@ int main(int argc, char** argv) {
   harmonic->add_option("--symmetry-tolerance", h_opts.symmetry_tolerance,
                        "Relative geodesic-distance tolerance for shared boundary values")
       ->capture_default_str();
+
+  // extract
+  auto* extract = app.add_subcommand("extract", "Skeleton from several poses of one character (SPEC stages 1-7)");
+  std::vector<std::string> x_in;
+  std::string x_out;
+  SourceArgs x_source;
+  hskel::ExtractOptions x_opts;
+  bool x_no_refine = false;
+  extract->add_option("POSES", x_in, "Pose meshes, in order (at least 2)")->required()->expected(2, 100000);
+  extract->add_option("-o,--output", x_out, "Output directory (skeleton.json and inspection files)")->required();
+  extract->add_option("--source-vertex", x_source.vertex, "Source vertex on the reference pose (default: automatic)");
+  extract->add_option("--source", x_source.point, "Source point X,Y,Z on the reference pose (snapped to a vertex)");
+  extract->add_option("--reference", x_opts.reference, "Index of the reference pose")->capture_default_str();
+  extract->add_option("--levels", x_opts.reeb.num_levels, "Uniform isovalues of the Reeb graph")->capture_default_str();
+  extract->add_option("--min-persistence", x_opts.harmonic.min_persistence, "Relative persistence of an extremity")
+      ->capture_default_str();
+  extract->add_option("--symmetry-tolerance", x_opts.harmonic.symmetry_tolerance,
+                      "Relative tolerance for symmetric boundary values")
+      ->capture_default_str();
+  extract->add_option("--joint-threshold", x_opts.joint_threshold, "Fraction of the largest D a joint must reach")
+      ->capture_default_str();
+  extract->add_option("--suppression", x_opts.suppression, "Smallest distance between joints of a branch / sqrt(area)")
+      ->capture_default_str();
+  extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
+      ->capture_default_str();
+  extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
+  extract->add_flag("--no-refine", x_no_refine, "Skip the bone-length refinement (stage 7)");
 
   // synth
   auto* synth = app.add_subcommand("synth", "Generate a synthetic articulated figure in several poses");
@@ -198,6 +261,26 @@ int main(int argc, char** argv) {
       write_harmonic(h_out, mesh, r);
       std::printf("harmonic field of %s -> %s\n", h_in.c_str(), h_out.c_str());
       print_harmonic_summary(mesh, r);
+    } else if (extract->parsed()) {
+      if (x_no_refine) x_opts.refine = false;
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<hskel::Mesh> meshes;
+      for (const auto& f : x_in) meshes.push_back(hskel::read_mesh(f, {}, reporter));
+      const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (x_opts.reference < 0 || x_opts.reference >= static_cast<int>(meshes.size()))
+        throw hskel::InvalidInput("--reference " + std::to_string(x_opts.reference) + " is not a pose index");
+      const hskel::Mesh& ref = meshes[x_opts.reference];
+      int source;
+      if (x_source.vertex >= 0 || !x_source.point.empty()) {
+        source = resolve_source(ref, x_source);
+      } else {
+        const hskel::PoseGeometry g = hskel::pose_geometry(ref);
+        const auto a = hskel::choose_source(g, x_opts.map_source);
+        source = a.vertex;
+        spdlog::info("no source given: chose vertex {} at ({:.4g}, {:.4g}, {:.4g}): {}", source, ref.V()(source, 0),
+                     ref.V()(source, 1), ref.V()(source, 2), a.reason);
+      }
+      return run_extract(x_in, meshes, source, x_opts, x_out, read_s, reporter);
     } else if (synth->parsed()) {
       const auto fig = hskel::synthetic_figure(s_opts, reporter);
       hskel::write_synthetic_figure(s_out, fig);
@@ -212,16 +295,19 @@ int main(int argc, char** argv) {
       hskel::write_synthetic_figure(e_out, fig);
       std::printf("example: synthetic figure with %zu joints in %zu independently meshed poses -> %s\n",
                   fig.joint_names.size(), fig.poses.size(), e_out.c_str());
+      std::vector<std::string> files;
+      std::vector<hskel::Mesh> meshes;
       for (size_t k = 0; k < fig.poses.size(); ++k) {
-        const auto& pose = fig.poses[k];
-        const auto r = hskel::harmonic_field(pose.mesh, pose.source_vertex, {}, reporter);
-        char name[64];
-        std::snprintf(name, sizeof name, "pose_%02zu.harmonic.ply", k);
-        const std::string out = (std::filesystem::path(e_out) / name).string();
-        write_harmonic(out, pose.mesh, r);
-        std::printf("pose %zu -> %s\n", k, out.c_str());
-        print_harmonic_summary(pose.mesh, r);
+        char name[32];
+        std::snprintf(name, sizeof name, "pose_%02zu.obj", k);
+        files.push_back((std::filesystem::path(e_out) / name).string());
+        meshes.push_back(fig.poses[k].mesh);
       }
+      const auto& pose0 = fig.poses[0];
+      const auto r = hskel::harmonic_field(pose0.mesh, pose0.source_vertex, {}, reporter);
+      write_harmonic((std::filesystem::path(e_out) / "pose_00.harmonic.ply").string(), pose0.mesh, r);
+      return run_extract(files, meshes, pose0.source_vertex, {}, (std::filesystem::path(e_out) / "skeleton").string(),
+                         0.0, reporter);
     }
 #ifdef HSKEL_HAVE_CGAL
     else if (remesh->parsed()) {

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <queue>
+#include <set>
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/cotan_laplacian.h"
@@ -16,6 +19,8 @@ namespace hskel {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Value change across a constraint disc (see the header).
+constexpr double kDiscSlope = 1e-9;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -53,6 +58,7 @@ bool HarmonicFieldOptions::is_valid(std::string* why) const {
   if (!(cluster_radius >= 0.0)) return fail("cluster_radius must be >= 0");
   if (!(symmetry_tolerance >= 0.0 && symmetry_tolerance < 1.0)) return fail("symmetry_tolerance must be in [0, 1)");
   if (!(geodesic.t_factor > 0.0)) return fail("geodesic.t_factor must be > 0");
+  if (!(constraint_radius >= 0.0 && constraint_radius < 0.5)) return fail("constraint_radius must be in [0, 0.5)");
   return true;
 }
 
@@ -65,14 +71,46 @@ MeshOperators mesh_operators(const Mesh& mesh) {
   return ops;
 }
 
+std::vector<std::pair<int, double>> constraint_disc(const Mesh& mesh, int center, double radius) {
+  // Dijkstra along edges, stopped at the radius.
+  std::vector<std::pair<int, double>> out;
+  std::map<int, double> dist{{center, 0.0}};
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> q;
+  q.push({0.0, center});
+  std::set<int> done;
+  while (!q.empty()) {
+    const auto [d, v] = q.top();
+    q.pop();
+    if (done.count(v)) continue;
+    done.insert(v);
+    out.emplace_back(v, d);
+    for (int k = mesh.vv_offset()[v]; k < mesh.vv_offset()[v + 1]; ++k) {
+      const int u = mesh.vv_index()[k];
+      const double du = d + (mesh.V().row(u) - mesh.V().row(v)).norm();
+      if (du > radius) continue;
+      auto it = dist.find(u);
+      if (it == dist.end() || du < it->second) {
+        dist[u] = du;
+        q.push({du, u});
+      }
+    }
+  }
+  return out;
+}
+
 Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
-                              const CholeskySolverOptions& solver) {
+                              const HarmonicFieldOptions& options) {
   check_source(mesh, source);
   const int comp = mesh.vertex_component()[source];
   std::vector<int> fixed = vertices_outside(mesh, comp);
-  fixed.push_back(source);
+  const double radius = options.constraint_radius * std::sqrt(ops.vertex_area.sum());
+  const size_t outside = fixed.size();
+  const auto disc = constraint_disc(mesh, source, radius);
+  for (const auto& [v, d] : disc) fixed.push_back(v);
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<int>(fixed.size()));
+  for (size_t i = 0; i < disc.size(); ++i) values[outside + i] = kDiscSlope * disc[i].second / std::max(radius, 1e-300);
   const Eigen::VectorXd rhs = ops.vertex_area.cwiseProduct(ops.mean_curvature);
-  Eigen::VectorXd p = CholeskySolver(ops.L, fixed, solver).solve(rhs);
+  Eigen::VectorXd p = CholeskySolver(ops.L, fixed, options.solver).solve(rhs, values);
   mark_outside_nan(mesh, comp, p);
   return p;
 }
@@ -138,23 +176,38 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
 }
 
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
-                                  const std::vector<Extremity>& constraints, const CholeskySolverOptions& solver) {
+                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options) {
   check_source(mesh, source);
   if (constraints.empty()) throw InvalidInput("harmonic function: no boundary constraint besides the source");
   const int comp = mesh.vertex_component()[source];
-  std::vector<int> fixed = vertices_outside(mesh, comp);
-  const size_t outside = fixed.size();
-  fixed.push_back(source);
+  std::vector<int> owner(mesh.num_vertices(), -2);  // -2 free, -1 outside/source (value 0), k: constraint k
+  for (int v : vertices_outside(mesh, comp)) owner[v] = -1;
   for (const auto& c : constraints) {
     if (c.vertex < 0 || c.vertex >= mesh.num_vertices() || mesh.vertex_component()[c.vertex] != comp)
       throw InvalidInput("harmonic function: constraint vertex " + std::to_string(c.vertex) +
                          " is not on the source's component");
     if (c.vertex == source) throw InvalidInput("harmonic function: a constraint is at the source vertex");
-    fixed.push_back(c.vertex);
   }
-  Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<int>(fixed.size()));
-  for (size_t k = 0; k < constraints.size(); ++k) values[outside + 1 + k] = constraints[k].value;
-  Eigen::VectorXd f = CholeskySolver(L, fixed, solver).solve(Eigen::VectorXd(), values);
+  const double radius = options.constraint_radius * std::sqrt(mesh.area());
+  const double scale = kDiscSlope / std::max(radius, 1e-300);
+  // The constraint vertices themselves first, so that overlapping discs never swallow a centre.
+  std::vector<double> offset(mesh.num_vertices(), 0.0);
+  owner[source] = -1;
+  for (size_t k = 0; k < constraints.size(); ++k) owner[constraints[k].vertex] = static_cast<int>(k);
+  for (const auto& [v, d] : constraint_disc(mesh, source, radius))
+    if (owner[v] == -2) owner[v] = -1, offset[v] = scale * d;
+  for (size_t k = 0; k < constraints.size(); ++k)
+    for (const auto& [v, d] : constraint_disc(mesh, constraints[k].vertex, radius))
+      if (owner[v] == -2) owner[v] = static_cast<int>(k), offset[v] = -scale * d;
+  std::vector<int> fixed;
+  std::vector<double> value;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (owner[v] == -2) continue;
+    fixed.push_back(v);
+    value.push_back((owner[v] >= 0 ? constraints[owner[v]].value : 0.0) + offset[v]);
+  }
+  Eigen::VectorXd f = CholeskySolver(L, fixed, options.solver)
+                          .solve(Eigen::VectorXd(), Eigen::Map<const Eigen::VectorXd>(value.data(), value.size()));
   mark_outside_nan(mesh, comp, f);
   return f;
 }
@@ -180,7 +233,7 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   reporter.progress("harmonic", 0.25);
 
   t0 = Clock::now();
-  r.poisson = poisson_field(mesh, r.operators, source, options.solver);
+  r.poisson = poisson_field(mesh, r.operators, source, options);
   r.seconds_poisson = seconds_since(t0);
   reporter.progress("harmonic", 0.5);
 
@@ -195,7 +248,7 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   reporter.progress("harmonic", 0.75);
 
   t0 = Clock::now();
-  r.f = harmonic_function(mesh, r.operators.L, source, r.extremities, options.solver);
+  r.f = harmonic_function(mesh, r.operators.L, source, r.extremities, options);
   r.seconds_harmonic = seconds_since(t0);
   reporter.progress("harmonic", 1.0);
   return r;

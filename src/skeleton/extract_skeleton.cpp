@@ -50,29 +50,37 @@ std::map<int, int> uniform_nodes(const ReebGraph& g, const SkeletonBranch& b) {
   return out;
 }
 
-// Local maxima of the smoothed sequence D (SPEC "Joints from D(i)"): away from the ends, above the threshold,
-// the largest within +-suppression.
-std::vector<int> local_maxima(const std::vector<double>& Ds, int margin, int suppression, double threshold) {
+// Local maxima of the smoothed D (SPEC "Joints from D(i)") along arc length s: at least `margin` from both
+// ends, above the threshold, the largest within +-suppression.
+std::vector<int> local_maxima(const std::vector<double>& D, const std::vector<double>& s, double margin,
+                              double suppression, double threshold) {
   std::vector<int> out;
-  const int T = static_cast<int>(Ds.size());
-  for (int t = margin; t < T - margin; ++t) {
-    if (!(Ds[t] >= threshold) || Ds[t] <= 0.0) continue;
+  const int T = static_cast<int>(D.size());
+  if (T == 0) return out;
+  for (int t = 0; t < T; ++t) {
+    if (s[t] < margin || s[T - 1] - s[t] < margin) continue;
+    if (!(D[t] >= threshold) || D[t] <= 0.0) continue;
     bool is_max = true;
-    for (int s = std::max(0, t - suppression); s <= std::min(T - 1, t + suppression) && is_max; ++s)
-      if (Ds[s] > Ds[t] || (Ds[s] == Ds[t] && s < t)) is_max = false;
+    for (int u = 0; u < T && is_max; ++u)
+      if (std::abs(s[u] - s[t]) <= suppression && (D[u] > D[t] || (D[u] == D[t] && u < t))) is_max = false;
     if (is_max) out.push_back(t);
   }
   return out;
 }
 
-std::vector<double> smooth(const std::vector<double>& D, int half) {
+// Gaussian smoothing of D over arc length (sigma <= 0: unchanged).
+std::vector<double> smooth(const std::vector<double>& D, const std::vector<double>& s, double sigma) {
+  if (!(sigma > 0.0)) return D;
   std::vector<double> out(D.size(), 0.0);
-  const int T = static_cast<int>(D.size());
-  for (int t = 0; t < T; ++t) {
-    double s = 0.0;
-    int n = 0;
-    for (int u = std::max(0, t - half); u <= std::min(T - 1, t + half); ++u) s += D[u], ++n;
-    out[t] = s / n;
+  for (size_t t = 0; t < D.size(); ++t) {
+    double sum = 0.0, w = 0.0;
+    for (size_t u = 0; u < D.size(); ++u) {
+      const double x = (s[u] - s[t]) / sigma;
+      if (std::abs(x) > 3.0) continue;
+      const double g = std::exp(-0.5 * x * x);
+      sum += g * D[u], w += g;
+    }
+    out[t] = sum / w;
   }
   return out;
 }
@@ -108,8 +116,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!fit.is_valid(&sub)) return fail("fit: " + sub);
   if (reference < 0) return fail("reference must be >= 0");
   if (!(max_extremity_mismatch > 0.0)) return fail("max_extremity_mismatch must be > 0");
-  if (curvature_window < 0 || smoothing < 0 || end_margin < 0 || suppression < 1)
-    return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression >= 1");
+  if (curvature_window < 0 || !(smoothing >= 0.0) || !(end_margin >= 0.0) || !(suppression > 0.0))
+    return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
   if (!(joint_threshold >= 0.0 && joint_threshold <= 1.0)) return fail("joint_threshold must be in [0, 1]");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
@@ -166,7 +174,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // 2-3. The reference's constraints, matched on every pose; harmonic function per pose.
   t0 = Clock::now();
   {
-    const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.harmonic.solver);
+    const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.harmonic);
     res.constraints = find_extremities(ref_mesh, geo[R].ops, p, source_vertex, *geo[R].geodesic, options.harmonic);
   }
   if (res.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
@@ -194,7 +202,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
-    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic.solver);
+    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic);
     if (pr.excluded_vertices > 0)
       reporter.warn(pose_name(k) + ": " + std::to_string(pr.excluded_vertices) +
                     " vertices on other components (small shells) are left out of the skeleton");
@@ -261,18 +269,26 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   }
 
   // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
-  std::vector<std::vector<double>> Ds(NB);
+  const double unit = std::sqrt(geo[R].area);
+  std::vector<std::vector<double>> Ds(NB), arc(NB);
   double Dmax = 0.0;
   for (int b = 0; b < NB; ++b) {
     std::vector<double> D(corr[b].size(), 0.0);
+    arc[b].assign(corr[b].size(), 0.0);
     for (size_t t = 0; t < corr[b].size(); ++t) {
-      const double h0 = mean_H(curve_of(res.reeb[R], corr[b][t].node[R]));
+      const Isocurve& c0 = curve_of(res.reeb[R], corr[b][t].node[R]);
+      if (t > 0) arc[b][t] = arc[b][t - 1] + (c0.center - curve_of(res.reeb[R], corr[b][t - 1].node[R]).center).norm() / unit;
+      const double h0 = mean_H(c0);
       for (int k = 0; k < N; ++k)
         if (k != R) D[t] = std::max(D[t], std::abs(mean_H(curve_of(res.reeb[k], corr[b][t].node[k])) - h0));
     }
-    Ds[b] = smooth(D, options.smoothing);
+    Ds[b] = smooth(D, arc[b], options.smoothing);
     for (double d : Ds[b]) Dmax = std::max(Dmax, d);
   }
+  res.branch_profile.resize(NB);
+  for (int b = 0; b < NB; ++b)
+    for (size_t t = 0; t < corr[b].size(); ++t)
+      res.branch_profile[b].emplace_back(res.reeb[R].nodes[corr[b][t].node[R]].value, Ds[b][t]);
   // Symmetric leaf branches: their extremities share a symmetry group.
   std::vector<int> sym_class(NB, -1);
   {
@@ -296,21 +312,30 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       for (int c = 0; c < NB; ++c)
         if (sym_class[c] == sym_class[b]) members.push_back(c);
     }
-    // Combined D over the members at each uniform index of the first member.
-    std::map<int, double> combined;
+    // Combined D over the members at the uniform indices they all have; arc length of the first member.
+    std::map<int, double> combined, arc_of;
     std::map<int, int> count;
     for (int m : members)
       for (size_t t = 0; t < corr[m].size(); ++t) {
         const int u = corr[m][t].uniform_index;
         combined[u] = std::max(combined[u], Ds[m][t]);
+        if (m == members[0]) arc_of[u] = arc[m][t];
         ++count[u];
       }
     std::vector<int> us;
-    std::vector<double> seq;
+    std::vector<double> seq, sv;
     for (const auto& [u, d] : combined)
-      if (count[u] == static_cast<int>(members.size())) us.push_back(u), seq.push_back(d);
-    for (int t : local_maxima(seq, options.end_margin, options.suppression, options.joint_threshold * Dmax))
+      if (count[u] == static_cast<int>(members.size())) us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]);
+    std::string found;
+    for (int t : local_maxima(seq, sv, options.end_margin, options.suppression, options.joint_threshold * Dmax)) {
       for (int m : members) candidates[m].push_back(us[t]);
+      found += " " + std::to_string(us[t]) + " (D " + std::to_string(seq[t]) + ")";
+    }
+    reporter.debug("branch " + std::to_string(b) + " (" + std::to_string(members.size()) +
+                   " symmetric): D maxima at uniform levels" + found);
+    if (options.branch_root_joints && trees[R].branches[b].parent >= 0)
+      for (int m : members)
+        if (!corr[m].empty()) candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
   }
 
   // Joint specs: root, then per branch (parents first) its candidates and its far end.
@@ -340,6 +365,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     const bool leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
                                    [&](const SkeletonBranch& c) { return c.parent == b; });
     const int T = static_cast<int>(corr[b].size());
+    std::sort(candidates[b].begin(), candidates[b].end());
+    candidates[b].erase(std::unique(candidates[b].begin(), candidates[b].end()), candidates[b].end());
     for (int u : candidates[b]) {
       int t = 0;
       while (t < T && corr[b][t].uniform_index != u) ++t;
@@ -390,6 +417,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (smallest > worst_angle) worst_angle = smallest, worst = static_cast<int>(j);
     }
     if (worst < 0) break;
+    reporter.debug("angle filter: dropped the joint at isovalue " + std::to_string(spec[worst].isovalue) +
+                   " of branch " + std::to_string(spec[worst].branch) + " (smallest angle " +
+                   std::to_string(worst_angle) + " degrees)");
     spec[worst].removed = true;
     for (auto& s : spec)
       if (s.parent == worst) s.parent = spec[worst].parent;

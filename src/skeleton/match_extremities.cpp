@@ -1,5 +1,7 @@
 #include "hskel/skeleton/match_extremities.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -35,7 +37,7 @@ ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const 
                                  double max_mismatch, const std::string& pose_name, int quantiles) {
   HarmonicFieldOptions o = options;
   o.min_persistence *= 0.5;
-  const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o.solver);
+  const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o);
   const std::vector<Extremity> cand = find_extremities(*pose.mesh, pose.ops, p, pose_source, *pose.geodesic, o);
   const int nr = static_cast<int>(ref_ext.size()), nc = static_cast<int>(cand.size());
   if (nc < nr) {

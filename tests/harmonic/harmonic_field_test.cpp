@@ -58,11 +58,13 @@ TEST(HarmonicField, NormalisedWithMaximumPrincipleAndSymmetricValues) {
   std::map<int, int> group_size;
   for (const auto& e : r.extremities) ++group_size[e.symmetry_group];
   for (const auto& [g, n] : group_size) EXPECT_EQ(n, 2) << "group " << g;
-  // The field is harmonic: L f vanishes away from the constraints.
+  // The field is harmonic: L f vanishes away from the constraint discs.
   const Eigen::VectorXd Lf = r.operators.L * r.f;
   std::vector<bool> fixed(pose.mesh.num_vertices(), false);
-  fixed[pose.source_vertex] = true;
-  for (const auto& e : r.extremities) fixed[e.vertex] = true;
+  const double radius = HarmonicFieldOptions{}.constraint_radius * std::sqrt(pose.mesh.area());
+  for (const auto& [v, d] : constraint_disc(pose.mesh, pose.source_vertex, radius)) fixed[v] = true;
+  for (const auto& e : r.extremities)
+    for (const auto& [v, d] : constraint_disc(pose.mesh, e.vertex, radius)) fixed[v] = true;
   for (int i = 0; i < pose.mesh.num_vertices(); ++i)
     if (!fixed[i]) EXPECT_NEAR(Lf[i], 0.0, 1e-9);
 }
@@ -84,6 +86,35 @@ TEST(HarmonicField, SecondComponentGetsNaNAndWarning) {
   // The sphere's only persistent maximum of p is (near) the antipode of the source.
   ASSERT_EQ(r.extremities.size(), 1u);
   EXPECT_LT(m.V().row(r.extremities[0].vertex).dot(m.V().row(0)), -0.9);
+}
+
+// Constraint discs make the field a function of the surface, not of the resolution: the same sphere at
+// two resolutions gives the same f at the same points (a point constraint would differ by log(h1 / h2)).
+TEST(HarmonicField, ConstraintDiscsMakeTheFieldResolutionIndependent) {
+  const Mesh coarse = test::icosphere(3), fine = test::icosphere(5);
+  // Source at the north pole (vertex 0 of the icosahedron is (-1, t, 0) normalised: find the top vertex).
+  auto top = [](const Mesh& m) {
+    int v = 0;
+    m.V().col(1).maxCoeff(&v);
+    return v;
+  };
+  auto worst_difference = [&](double radius) {
+    HarmonicFieldOptions o;
+    o.constraint_radius = radius;
+    const HarmonicFieldResult a = harmonic_field(coarse, top(coarse), o), b = harmonic_field(fine, top(fine), o);
+    // f depends on the height only; compare at the coarse vertices (which are fine vertices too).
+    double worst = 0.0;
+    for (int i = 0; i < coarse.num_vertices(); ++i) {
+      int j = 0;
+      (fine.V().rowwise() - coarse.V().row(i)).rowwise().squaredNorm().minCoeff(&j);
+      worst = std::max(worst, std::abs(a.f[i] - b.f[j]));
+    }
+    return worst;
+  };
+  const double point = worst_difference(0.0), disc = worst_difference(0.06);
+  std::printf("worst |f_coarse - f_fine|: point constraints %.4f, discs %.4f\n", point, disc);
+  EXPECT_LT(disc, 0.7 * point);
+  EXPECT_LT(disc, 0.05);
 }
 
 TEST(HarmonicField, BadInputThrows) {

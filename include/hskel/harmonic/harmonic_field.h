@@ -10,6 +10,13 @@
 //                      symmetry_tolerance (relative) share one boundary value: the mean of their p.
 //   4. Harmonic        L f = 0 with f(source) = 0 and f(extremity) = its value, normalised to [0, 1] by the
 //                      largest value.
+// Constraint discs: a Dirichlet value on a single vertex makes the discrete solution behave like log(r / h)
+// near it, so the field far away would depend on the mesh resolution h and most isovalues would crowd around
+// the constraints. Every constraint (the source in steps 1 and 4, the extremities in step 4) therefore holds
+// on the vertices within constraint_radius x sqrt(area) of its vertex (edge-path distance; at least the
+// vertex itself), which keeps f the same function of the surface whatever the triangulation. Inside a disc
+// the value moves by 1e-9 x (distance / radius) away from the centre's value, towards the outside values,
+// so the centre stays the unique extremum of f and the disc holds no spurious critical vertex.
 // Domain: the connected component holding the source. Vertices of other components (the wolf's eyes) get
 // NaN in p and f, and a warning is logged.
 #pragma once
@@ -33,6 +40,8 @@ struct HarmonicFieldOptions {
   double cluster_radius = 0.1;
   // Extremities whose geodesic distance to the source differs by at most this fraction share a value.
   double symmetry_tolerance = 0.05;
+  // Radius of the constraint discs (fraction of sqrt(surface area)); 0 = single vertices as in the paper.
+  double constraint_radius = 0.015;
   HeatGeodesicOptions geodesic;
   CholeskySolverOptions solver;
 
@@ -61,7 +70,7 @@ MeshOperators mesh_operators(const Mesh& mesh);
 // p with L p = M H, p(source) = 0 on the source's component (NaN elsewhere). Throws InvalidInput for a
 // bad source, SolverFailure if the solve fails.
 Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
-                              const CholeskySolverOptions& solver = {});
+                              const HarmonicFieldOptions& options = {});
 
 // Extremities of p (steps 2-3 above), highest p first. `geodesic` answers distance queries on `mesh`.
 std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& ops, const Eigen::VectorXd& p,
@@ -72,7 +81,11 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
 // NaN outside the source's component. Throws InvalidInput when a constraint vertex is out of range or not
 // in the source's component.
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
-                                  const std::vector<Extremity>& constraints, const CholeskySolverOptions& solver = {});
+                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options = {});
+
+// The constraint disc of `center`: vertices within `radius` along mesh edges with their distance, nearest
+// first.
+std::vector<std::pair<int, double>> constraint_disc(const Mesh& mesh, int center, double radius);
 
 struct HarmonicFieldResult {
   int source = -1;

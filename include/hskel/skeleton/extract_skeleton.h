@@ -34,12 +34,17 @@ struct ExtractOptions {
   double max_extremity_mismatch = 0.35;
   // Isocurve correspondence: search +-curvature_window uniform levels for the best ∫K dl match.
   int curvature_window = 2;
-  // Joint detection on D(i): moving-average half width, levels ignored at each branch end, smallest gap
-  // between two joints of a branch (levels), and the fraction of the largest D a maximum must reach.
-  int smoothing = 2;
-  int end_margin = 4;
-  int suppression = 10;
+  // Joint detection on D(i), parameterised by arc length s along the branch (the path of isocurve centres
+  // on the reference), in units of sqrt(area), so that it depends neither on how f spreads its levels nor
+  // on the triangulation: Gaussian smoothing width, length ignored at each branch end, smallest distance
+  // between two joints of a branch, and the fraction of the largest D a maximum must reach.
+  double smoothing = 0.012;
+  double end_margin = 0.02;
+  double suppression = 0.08;
   double joint_threshold = 0.2;
+  // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
+  // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
+  bool branch_root_joints = true;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
   bool refine = true;                     // stage 7
@@ -80,6 +85,9 @@ struct ExtractResult {
   std::vector<Extremity> constraints;               // the reference's boundary constraints
   std::vector<std::vector<int>> branches;           // canonical branches by leaf set (extremity indices)
   std::vector<int> branch_parent;
+  // Per branch, the mean-curvature change along it: (isovalue on the reference, smoothed D) per
+  // corresponding isocurve, in order from the root side.
+  std::vector<std::vector<std::pair<double, double>>> branch_profile;
   std::vector<PoseReport> poses;
   std::vector<ReebGraph> reeb;                      // per pose
   std::vector<Eigen::VectorXd> f;                   // per pose harmonic function

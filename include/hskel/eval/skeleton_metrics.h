@@ -1,0 +1,41 @@
+// Skeleton accuracy metrics (issue 4 item 2), as in RigNet (Xu et al. 2020):
+//   CD-J2J  symmetric Chamfer distance between two joint sets: the mean of (mean over A of the distance to
+//           the nearest joint of B) and (the same from B to A);
+//   CD-J2B  the same from the joints of each skeleton to the bone segments of the other;
+//   CD-B2B  the same between bone segments, each bone sampled every `bone_sample_step`;
+// joint precision / recall under a one-to-one (Hungarian) matching accepted within a tolerance.
+// Distances are absolute; callers divide by the bounding-box diagonal of the shape to normalise.
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+namespace hskel {
+
+struct Skeleton {
+  Eigen::MatrixX3d joints;                 // #J by 3
+  std::vector<std::pair<int, int>> bones;  // (parent, child) joint indices
+};
+
+// Builds the bone list from a parent array (-1 = root).
+Skeleton skeleton_from_parents(const Eigen::MatrixX3d& joints, const std::vector<int>& parent);
+
+double chamfer_joint_to_joint(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B);
+double chamfer_joint_to_bone(const Skeleton& A, const Skeleton& B);
+double chamfer_bone_to_bone(const Skeleton& A, const Skeleton& B, double bone_sample_step);
+
+// Distance from p to segment [a, b].
+double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+struct JointMatching {
+  std::vector<std::pair<int, int>> pairs;  // (predicted, truth) accepted pairs
+  double precision = 0.0;                  // accepted / #predicted
+  double recall = 0.0;                     // accepted / #truth
+  double mean_error = 0.0;                 // mean distance of the accepted pairs
+};
+
+// One-to-one matching minimising the total distance; a pair counts when its distance is <= tolerance.
+JointMatching match_joints(const Eigen::MatrixX3d& predicted, const Eigen::MatrixX3d& truth, double tolerance);
+
+}  // namespace hskel
