@@ -80,7 +80,8 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
   for (size_t b = 0; b < r.branches.size(); ++b) {
     json profile = json::array();
     if (b < r.branch_profile.size())
-      for (const auto& [value, d] : r.branch_profile[b]) profile.push_back({value, d});
+      for (const auto& ps : r.branch_profile[b])
+        profile.push_back({{"isovalue", ps.isovalue}, {"arc", ps.arc}, {"D", ps.D}, {"A", ps.A}, {"score", ps.score}, {"center", point(ps.center)}});
     branches.push_back({{"leaves", r.branches[b]}, {"parent", r.branch_parent[b]}, {"profile", profile}});
   }
   j["branches"] = branches;
@@ -114,6 +115,8 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                   {"end_margin", o.end_margin},
                   {"suppression", o.suppression},
                   {"joint_threshold", o.joint_threshold},
+                  {"articulation_window", o.articulation_window},
+                  {"articulation_scale_degrees", o.articulation_scale_degrees},
                   {"angle_threshold_degrees", o.angle_threshold_degrees},
                   {"lambda", o.fit.lambda},
                   {"max_extremity_mismatch", o.max_extremity_mismatch}};

@@ -7,6 +7,9 @@
 #include <memory>
 #include <set>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
 #include "hskel/core/error.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/pose_geometry.h"
@@ -50,19 +53,18 @@ std::map<int, int> uniform_nodes(const ReebGraph& g, const SkeletonBranch& b) {
   return out;
 }
 
-// Local maxima of the smoothed D (SPEC "Joints from D(i)") along arc length s: at least `margin` from both
-// ends, above the threshold, the largest within +-suppression.
-std::vector<int> local_maxima(const std::vector<double>& D, const std::vector<double>& s, double margin,
-                              double suppression, double threshold) {
+// Local maxima of the smoothed score (SPEC "Joints from D(i)") along arc length s: outside the margins,
+// above the threshold, the largest within +-suppression.
+std::vector<int> local_maxima(const std::vector<double>& S, const std::vector<double>& s,
+                              const std::vector<bool>& allowed, double suppression, double threshold) {
   std::vector<int> out;
-  const int T = static_cast<int>(D.size());
-  if (T == 0) return out;
+  const int T = static_cast<int>(S.size());
   for (int t = 0; t < T; ++t) {
-    if (s[t] < margin || s[T - 1] - s[t] < margin) continue;
-    if (!(D[t] >= threshold) || D[t] <= 0.0) continue;
+    if (!allowed[t] || !(S[t] >= threshold) || S[t] <= 0.0) continue;
     bool is_max = true;
     for (int u = 0; u < T && is_max; ++u)
-      if (std::abs(s[u] - s[t]) <= suppression && (D[u] > D[t] || (D[u] == D[t] && u < t))) is_max = false;
+      if (allowed[u] && std::abs(s[u] - s[t]) <= suppression && (S[u] > S[t] || (S[u] == S[t] && u < t)))
+        is_max = false;
     if (is_max) out.push_back(t);
   }
   return out;
@@ -94,7 +96,41 @@ struct JointSpec {
   double isovalue = 0.0;
   std::vector<Eigen::Vector3d> position;  // per pose
   bool removed = false;
+  int group = -1;            // joints placed together on symmetric branches share a group
+  bool branch_root = false;  // the first joint of a branch leaving a junction
 };
+
+// A line through the centres of an isocurve stretch: a point and a unit direction (principal axis).
+struct Axis {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::UnitX();
+  bool valid = false;
+};
+
+Axis fit_axis(const std::vector<Eigen::Vector3d>& pts) {
+  Axis a;
+  if (pts.size() < 2) return a;
+  for (const auto& p : pts) a.point += p / static_cast<double>(pts.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) C += (p - a.point) * (p - a.point).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  a.direction = es.eigenvectors().col(2);
+  a.valid = es.eigenvalues()(2) > 0.0;
+  return a;
+}
+
+// The point nearest (least squares) to the given axes, pulled slightly towards `prior` so that nearly
+// parallel axes (a spine going straight through a junction) stay well posed.
+Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector3d& prior, double prior_weight) {
+  Eigen::Matrix3d A = prior_weight * Eigen::Matrix3d::Identity();
+  Eigen::Vector3d b = prior_weight * prior;
+  for (const auto& ax : axes) {
+    if (!ax.valid) continue;
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - ax.direction * ax.direction.transpose();
+    A += P;
+    b += P * ax.point;
+  }
+  return A.ldlt().solve(b);
+}
 
 double bone_angle_degrees(const Eigen::Vector3d& parent, const Eigen::Vector3d& joint, const Eigen::Vector3d& child) {
   const Eigen::Vector3d a = parent - joint, b = child - joint;
@@ -118,7 +154,9 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(max_extremity_mismatch > 0.0)) return fail("max_extremity_mismatch must be > 0");
   if (curvature_window < 0 || !(smoothing >= 0.0) || !(end_margin >= 0.0) || !(suppression > 0.0))
     return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
-  if (!(joint_threshold >= 0.0 && joint_threshold <= 1.0)) return fail("joint_threshold must be in [0, 1]");
+  if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
+  if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
+    return fail("articulation_window and articulation_scale_degrees must be > 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -270,25 +308,59 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
   const double unit = std::sqrt(geo[R].area);
-  std::vector<std::vector<double>> Ds(NB), arc(NB);
+  std::vector<std::vector<double>> Dsm(NB), Asm(NB), arc(NB), score(NB);
+  std::vector<std::vector<bool>> allowed(NB);
   double Dmax = 0.0;
   for (int b = 0; b < NB; ++b) {
-    std::vector<double> D(corr[b].size(), 0.0);
-    arc[b].assign(corr[b].size(), 0.0);
-    for (size_t t = 0; t < corr[b].size(); ++t) {
+    const int T = static_cast<int>(corr[b].size());
+    std::vector<double> D(T, 0.0), A(T, 0.0), radius(T, 0.0);
+    arc[b].assign(T, 0.0);
+    for (int t = 0; t < T; ++t) {
       const Isocurve& c0 = curve_of(res.reeb[R], corr[b][t].node[R]);
-      if (t > 0) arc[b][t] = arc[b][t - 1] + (c0.center - curve_of(res.reeb[R], corr[b][t - 1].node[R]).center).norm() / unit;
+      radius[t] = c0.length / (2.0 * M_PI) / unit;
+      if (t > 0)
+        arc[b][t] = arc[b][t - 1] + (c0.center - curve_of(res.reeb[R], corr[b][t - 1].node[R]).center).norm() / unit;
       const double h0 = mean_H(c0);
       for (int k = 0; k < N; ++k)
         if (k != R) D[t] = std::max(D[t], std::abs(mean_H(curve_of(res.reeb[k], corr[b][t].node[k])) - h0));
     }
-    Ds[b] = smooth(D, arc[b], options.smoothing);
-    for (double d : Ds[b]) Dmax = std::max(Dmax, d);
+    // Articulation change at t: windows of articulation_window local radii before and after t.
+    auto centre = [&](int k, int u) { return curve_of(res.reeb[k], corr[b][u].node[k]).center; };
+    for (int t = 0; t < T; ++t) {
+      const double w = options.articulation_window * radius[t];
+      int lo = t, hi = t;
+      while (lo > 0 && arc[b][t] - arc[b][lo] < w) --lo;
+      while (hi < T - 1 && arc[b][hi] - arc[b][t] < w) ++hi;
+      if (arc[b][t] - arc[b][lo] < w || arc[b][hi] - arc[b][t] < w) continue;
+      const Eigen::Vector3d before0 = centre(R, t) - centre(R, lo), after0 = centre(R, hi) - centre(R, t);
+      for (int k = 0; k < N; ++k) {
+        if (k == R) continue;
+        const Eigen::Vector3d beforek = centre(k, t) - centre(k, lo), afterk = centre(k, hi) - centre(k, t);
+        if (before0.norm() == 0.0 || beforek.norm() == 0.0 || after0.norm() == 0.0 || afterk.norm() == 0.0) continue;
+        const Eigen::Vector3d aligned = Eigen::Quaterniond::FromTwoVectors(before0, beforek) * after0;
+        const double c = aligned.normalized().dot(afterk.normalized());
+        A[t] = std::max(A[t], std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
+      }
+    }
+    Dsm[b] = smooth(D, arc[b], options.smoothing);
+    Asm[b] = smooth(A, arc[b], options.smoothing);
+    for (double d : Dsm[b]) Dmax = std::max(Dmax, d);
+    // Margins in local radii from each end.
+    allowed[b].assign(T, false);
+    for (int t = 0; t < T; ++t)
+      allowed[b][t] = arc[b][t] >= options.end_margin * radius[t] &&
+                      arc[b][T - 1] - arc[b][t] >= options.end_margin * radius[t];
+  }
+  for (int b = 0; b < NB; ++b) {
+    score[b].resize(corr[b].size());
+    for (size_t t = 0; t < corr[b].size(); ++t)
+      score[b][t] = (Dmax > 0.0 ? Dsm[b][t] / Dmax : 0.0) + Asm[b][t] / options.articulation_scale_degrees;
   }
   res.branch_profile.resize(NB);
   for (int b = 0; b < NB; ++b)
     for (size_t t = 0; t < corr[b].size(); ++t)
-      res.branch_profile[b].emplace_back(res.reeb[R].nodes[corr[b][t].node[R]].value, Ds[b][t]);
+      res.branch_profile[b].push_back({res.reeb[R].nodes[corr[b][t].node[R]].value, arc[b][t], Dsm[b][t], Asm[b][t],
+                                       score[b][t], curve_of(res.reeb[R], corr[b][t].node[R]).center});
   // Symmetric leaf branches: their extremities share a symmetry group.
   std::vector<int> sym_class(NB, -1);
   {
@@ -312,24 +384,27 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       for (int c = 0; c < NB; ++c)
         if (sym_class[c] == sym_class[b]) members.push_back(c);
     }
-    // Combined D over the members at the uniform indices they all have; arc length of the first member.
+    // Combined score over the members at the uniform indices they all have; arc length of the first member.
     std::map<int, double> combined, arc_of;
-    std::map<int, int> count;
+    std::map<int, int> count, ok;
     for (int m : members)
       for (size_t t = 0; t < corr[m].size(); ++t) {
         const int u = corr[m][t].uniform_index;
-        combined[u] = std::max(combined[u], Ds[m][t]);
+        combined[u] = std::max(combined[u], score[m][t]);
         if (m == members[0]) arc_of[u] = arc[m][t];
         ++count[u];
+        ok[u] += allowed[m][t];
       }
     std::vector<int> us;
     std::vector<double> seq, sv;
+    std::vector<bool> al;
     for (const auto& [u, d] : combined)
-      if (count[u] == static_cast<int>(members.size())) us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]);
+      if (count[u] == static_cast<int>(members.size()))
+        us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
-    for (int t : local_maxima(seq, sv, options.end_margin, options.suppression, options.joint_threshold * Dmax)) {
+    for (int t : local_maxima(seq, sv, al, options.suppression, options.joint_threshold)) {
       for (int m : members) candidates[m].push_back(us[t]);
-      found += " " + std::to_string(us[t]) + " (D " + std::to_string(seq[t]) + ")";
+      found += " " + std::to_string(us[t]) + " (score " + std::to_string(seq[t]) + ")";
     }
     reporter.debug("branch " + std::to_string(b) + " (" + std::to_string(members.size()) +
                    " symmetric): D maxima at uniform levels" + found);
@@ -378,6 +453,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       j.parent = parent;
       j.position = centre_at(b, t);
       j.isovalue = res.reeb[R].nodes[corr[b][t].node[R]].value;
+      j.group = sym_class[b] >= 0 ? sym_class[b] * 100000 + u : -1;
+      j.branch_root = t == 0 && trees[R].branches[b].parent >= 0 && options.branch_root_joints;
       spec.push_back(j);
       parent = static_cast<int>(spec.size()) - 1;
     }
@@ -400,29 +477,81 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     end_joint[b] = static_cast<int>(spec.size()) - 1;
   }
 
-  // Angle filter: drop the straightest valence-2 joint while its smallest angle over all poses exceeds the
-  // threshold.
+  // Junctions and branch roots where the branches' axes meet: the split isocurve lies where the limbs leave
+  // the body's surface, but a hip or a pelvis sits where the leg and spine axes meet, inside. Each axis is fit
+  // to the centres 0.5 to 2.5 local radii from the junction, per pose.
+  auto stretch_axis = [&](int b, int k, bool at_end) {
+    std::vector<Eigen::Vector3d> pts;
+    const int T = static_cast<int>(corr[b].size());
+    if (T == 0) return Axis{};
+    const int t_ref = at_end ? T - 1 : 0;
+    const double r = curve_of(res.reeb[R], corr[b][t_ref].node[R]).length / (2.0 * M_PI) / unit;
+    for (int t = 0; t < T; ++t) {
+      const double from_end = at_end ? arc[b][T - 1] - arc[b][t] : arc[b][t];
+      if (from_end >= 0.5 * r && from_end <= 2.5 * r) pts.push_back(curve_of(res.reeb[k], corr[b][t].node[k]).center);
+    }
+    return fit_axis(pts);
+  };
+  for (auto& js : spec) {
+    if (js.kind != "junction") continue;
+    const int b = js.branch;
+    for (int k = 0; k < N; ++k) {
+      std::vector<Axis> axes{stretch_axis(b, k, true)};
+      for (int c = 0; c < NB; ++c)
+        if (trees[R].branches[c].parent == b) axes.push_back(stretch_axis(c, k, false));
+      js.position[k] = meeting_point(axes, js.position[k], 0.1);
+    }
+  }
+  for (auto& js : spec) {
+    if (!js.branch_root) continue;
+    const int jb = end_joint[trees[R].branches[js.branch].parent];
+    for (int k = 0; k < N; ++k) {
+      const Axis ax = stretch_axis(js.branch, k, false);
+      if (!ax.valid) continue;
+      const Eigen::Vector3d& J = spec[jb].position[k];
+      const Eigen::Vector3d on_axis = ax.point + ax.direction * ax.direction.dot(J - ax.point);
+      // Never behind the junction nor past the branch's first isocurve: between the two.
+      const Eigen::Vector3d first = js.position[k];
+      const double len = (first - J).norm();
+      const double t = len > 0.0 ? std::clamp((on_axis - J).dot(first - J) / (len * len), 0.25, 1.0) : 1.0;
+      js.position[k] = J + t * (first - J);
+    }
+  }
+
+  // Angle filter: drop the straightest valence-2 joint (or symmetric group of joints) while its smallest
+  // angle over all poses exceeds the threshold; a group goes only when every member is straight.
   for (;;) {
     std::vector<int> children(spec.size(), 0), child_of(spec.size(), -1);
     for (size_t j = 0; j < spec.size(); ++j)
       if (!spec[j].removed && spec[j].parent >= 0) ++children[spec[j].parent], child_of[spec[j].parent] = static_cast<int>(j);
-    int worst = -1;
-    double worst_angle = options.angle_threshold_degrees;
+    std::map<int, double> group_angle;  // per group (or single joint, as -1 - index): most bent member
     for (size_t j = 0; j < spec.size(); ++j) {
       if (spec[j].removed || spec[j].kind != "joint" || children[j] != 1) continue;
       double smallest = 180.0;
       for (int k = 0; k < N; ++k)
         smallest = std::min(smallest, bone_angle_degrees(spec[spec[j].parent].position[k], spec[j].position[k],
                                                          spec[child_of[j]].position[k]));
-      if (smallest > worst_angle) worst_angle = smallest, worst = static_cast<int>(j);
+      const int g = spec[j].group >= 0 ? spec[j].group : -1 - static_cast<int>(j);
+      auto it = group_angle.find(g);
+      group_angle[g] = it == group_angle.end() ? smallest : std::min(it->second, smallest);
     }
-    if (worst < 0) break;
-    reporter.debug("angle filter: dropped the joint at isovalue " + std::to_string(spec[worst].isovalue) +
-                   " of branch " + std::to_string(spec[worst].branch) + " (smallest angle " +
-                   std::to_string(worst_angle) + " degrees)");
-    spec[worst].removed = true;
-    for (auto& s : spec)
-      if (s.parent == worst) s.parent = spec[worst].parent;
+    int worst = 0;
+    double worst_angle = options.angle_threshold_degrees;
+    bool any = false;
+    for (const auto& [g, a] : group_angle)
+      if (a > worst_angle) worst_angle = a, worst = g, any = true;
+    if (!any) break;
+    for (size_t j = 0; j < spec.size(); ++j) {
+      if (spec[j].removed || spec[j].kind != "joint") continue;
+      const int g = spec[j].group >= 0 ? spec[j].group : -1 - static_cast<int>(j);
+      if (g != worst) continue;
+      reporter.debug("angle filter: dropped the joint at isovalue " + std::to_string(spec[j].isovalue) +
+                     " of branch " + std::to_string(spec[j].branch) + " (smallest angle " +
+                     std::to_string(worst_angle) + " degrees)");
+      spec[j].removed = true;
+      for (auto& o : spec)
+        if (o.parent == static_cast<int>(j)) o.parent = spec[j].parent;
+    }
   }
 
   // Final joint list.

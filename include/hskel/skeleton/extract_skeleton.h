@@ -34,14 +34,23 @@ struct ExtractOptions {
   double max_extremity_mismatch = 0.35;
   // Isocurve correspondence: search +-curvature_window uniform levels for the best ∫K dl match.
   int curvature_window = 2;
-  // Joint detection on D(i), parameterised by arc length s along the branch (the path of isocurve centres
-  // on the reference), in units of sqrt(area), so that it depends neither on how f spreads its levels nor
-  // on the triangulation: Gaussian smoothing width, length ignored at each branch end, smallest distance
-  // between two joints of a branch, and the fraction of the largest D a maximum must reach.
+  // Joint detection along each branch, parameterised by arc length s (the path of isocurve centres on the
+  // reference) in units of sqrt(area), so that it depends neither on how f spreads its levels nor on the
+  // triangulation. The score of an isocurve is
+  //   S = D / max D  +  A / articulation_scale
+  // with D the paper's mean-curvature change and A the articulation change: the largest angle, over the
+  // poses, between the centre path's direction after the isocurve and the reference's, once the directions
+  // before it are aligned (windows of articulation_window local radii on each side). Rigid parts have
+  // A ~ 0 whatever their pose; D alone is weak on lean limbs whose skin barely creases at a joint.
+  // Maxima of the smoothed S above joint_threshold, at least `suppression` apart, are joints; isocurves
+  // within end_margin local radii (radius = length / 2 pi) of a branch end are ignored, since the caps and
+  // junctions change shape from pose to pose whatever the articulation.
   double smoothing = 0.012;
-  double end_margin = 0.02;
+  double end_margin = 1.5;
   double suppression = 0.08;
-  double joint_threshold = 0.2;
+  double joint_threshold = 0.3;
+  double articulation_window = 2.0;
+  double articulation_scale_degrees = 60.0;
   // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
   // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
   bool branch_root_joints = true;
@@ -85,9 +94,16 @@ struct ExtractResult {
   std::vector<Extremity> constraints;               // the reference's boundary constraints
   std::vector<std::vector<int>> branches;           // canonical branches by leaf set (extremity indices)
   std::vector<int> branch_parent;
-  // Per branch, the mean-curvature change along it: (isovalue on the reference, smoothed D) per
-  // corresponding isocurve, in order from the root side.
-  std::vector<std::vector<std::pair<double, double>>> branch_profile;
+  // Per branch, the mean-curvature change along it, per corresponding isocurve from the root side.
+  struct ProfileSample {
+    double isovalue = 0.0;  // on the reference
+    double arc = 0.0;       // arc length along the branch / sqrt(area)
+    double D = 0.0;         // smoothed D
+    double A = 0.0;         // smoothed articulation change, degrees
+    double score = 0.0;     // smoothed S
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();  // isocurve centre on the reference
+  };
+  std::vector<std::vector<ProfileSample>> branch_profile;
   std::vector<PoseReport> poses;
   std::vector<ReebGraph> reeb;                      // per pose
   std::vector<Eigen::VectorXd> f;                   // per pose harmonic function
