@@ -1,0 +1,176 @@
+// End-to-end skeleton extraction (SPEC stages 1-7) on the synthetic figure, whose joints are known and whose
+// poses are each meshed on their own grid (different vertex counts and triangulations).
+#include "hskel/skeleton/extract_skeleton.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "hskel/core/error.h"
+#include "hskel/eval/skeleton_metrics.h"
+#include "hskel/synth/synthetic_figure.h"
+#include "test_support.h"
+
+namespace hskel {
+namespace {
+
+SyntheticFigure make_figure(double cell, int poses, unsigned seed) {
+  SyntheticFigureOptions o;
+  o.num_poses = poses;
+  o.cell_size = cell;
+  o.seed = seed;
+  return synthetic_figure(o);
+}
+
+// Truth joints of pose k plus the end of every limb's last bone (a rig's end joints).
+Eigen::MatrixX3d truth_joints(const SyntheticFigure& fig, int k) {
+  const SyntheticPose& p = fig.poses[k];
+  std::vector<Eigen::Vector3d> pts;
+  for (int j = 0; j < p.joints.rows(); ++j) pts.push_back(p.joints.row(j));
+  for (int t = 1; t < p.tips.rows(); ++t) {  // tip 0 is the head tip, the source
+    double best = 1e300;
+    Eigen::Vector3d end;
+    for (const auto& c : p.capsules)
+      if ((c.b - p.tips.row(t).transpose()).norm() < best) best = (c.b - p.tips.row(t).transpose()).norm(), end = c.b;
+    pts.push_back(end);
+  }
+  Eigen::MatrixX3d T(pts.size(), 3);
+  for (size_t i = 0; i < pts.size(); ++i) T.row(i) = pts[i].transpose();
+  return T;
+}
+
+struct ExtractionRun {
+  SyntheticFigure fig;
+  ExtractResult result;
+};
+
+const ExtractionRun& default_run() {
+  static const ExtractionRun run = [] {
+    ExtractionRun r;
+    r.fig = make_figure(0.03, 5, 3);
+    std::vector<const Mesh*> poses;
+    for (const auto& p : r.fig.poses) poses.push_back(&p.mesh);
+    r.result = extract_skeleton(poses, r.fig.poses[0].source_vertex);
+    return r;
+  }();
+  return run;
+}
+
+TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
+  const ExtractionRun& run = default_run();
+  const ExtractResult& r = run.result;
+  ASSERT_EQ(r.positions.size(), run.fig.poses.size());
+  const double diag = run.fig.poses[0].mesh.bbox_diagonal();
+  double cd = 0.0, recall = 0.0, err = 0.0;
+  for (size_t k = 0; k < run.fig.poses.size(); ++k) {
+    const Eigen::MatrixX3d T = truth_joints(run.fig, static_cast<int>(k));
+    cd += chamfer_joint_to_joint(r.positions[k], T) / diag / run.fig.poses.size();
+    const JointMatching m = match_joints(r.positions[k], T, 0.08 * diag);
+    recall += m.recall / run.fig.poses.size();
+    err += m.mean_error / diag / run.fig.poses.size();
+  }
+  std::printf("synthetic figure: %zu joints (truth %ld), CD-J2J %.4f diag, recall@8%% %.3f, matched error %.4f diag\n",
+              r.joints.size(), static_cast<long>(truth_joints(run.fig, 0).rows()), cd, recall, err);
+  // Measured: recall 0.75 (the shoulders, offset inside the torso, are the joints missed), matched error
+  // 0.028, CD-J2J 0.032 of the diagonal. Issue 3 targets all joints and < 0.02; these bounds guard the
+  // current level against regressions.
+  EXPECT_GE(recall, 0.7);
+  EXPECT_LT(err, 0.035);
+  EXPECT_LT(cd, 0.045);
+}
+
+TEST(ExtractSkeleton, BoneLengthsEqualAcrossPoses) {
+  const ExtractResult& r = default_run().result;
+  EXPECT_LT(r.bone_length_spread, 1e-6);
+  for (size_t j = 0; j < r.joints.size(); ++j) {
+    if (r.joints[j].parent < 0) continue;
+    for (size_t k = 1; k < r.positions.size(); ++k) {
+      const double l0 = (r.positions[0].row(j) - r.positions[0].row(r.joints[j].parent)).norm();
+      const double lk = (r.positions[k].row(j) - r.positions[k].row(r.joints[j].parent)).norm();
+      EXPECT_NEAR(lk, l0, 1e-9 * (1.0 + l0));
+    }
+  }
+}
+
+TEST(ExtractSkeleton, TreeStructureMatchesTheFigure) {
+  const ExtractResult& r = default_run().result;
+  // Four limbs: the consensus tree has the root branch, the spine, and one branch per limb.
+  EXPECT_EQ(r.constraints.size(), 4u);
+  EXPECT_EQ(r.branches.size(), 6u);
+  int roots = 0, tips = 0, junctions = 0;
+  for (const auto& j : r.joints) {
+    roots += j.kind == "root";
+    tips += j.kind == "tip";
+    junctions += j.kind == "junction";
+  }
+  EXPECT_EQ(roots, 1);
+  EXPECT_EQ(tips, 4);
+  EXPECT_EQ(junctions, 2);
+  for (const auto& p : r.poses) EXPECT_EQ(p.reeb_loops, 0);
+}
+
+TEST(ExtractSkeleton, NoSpuriousJointOnStraightLimbSegments) {
+  const ExtractionRun& run = default_run();
+  // Every detected valence-2 joint lies near a true joint (a knee, an elbow, a hip, the neck ...), not in
+  // the middle of a rigid bone.
+  const double diag = run.fig.poses[0].mesh.bbox_diagonal();
+  const Eigen::MatrixX3d T = truth_joints(run.fig, 0);
+  for (size_t j = 0; j < run.result.joints.size(); ++j) {
+    if (run.result.joints[j].kind != "joint") continue;
+    const double d = std::sqrt((T.rowwise() - run.result.positions[0].row(j)).rowwise().squaredNorm().minCoeff());
+    EXPECT_LT(d, 0.07 * diag) << "joint " << run.result.joints[j].name;
+  }
+}
+
+TEST(ExtractSkeleton, TimingsReported) {
+  const ExtractTimings& t = default_run().result.timings;
+  EXPECT_GT(t.harmonic, 0.0);
+  EXPECT_GT(t.reeb, 0.0);
+  EXPECT_GE(t.total, t.harmonic + t.reeb);
+}
+
+TEST(ExtractSkeleton, PosesOfDifferentCharactersAreRejectedNamingThePose) {
+  const ExtractionRun& run = default_run();
+  SyntheticFigureOptions o;
+  o.num_limbs = 2;
+  o.num_poses = 1;
+  o.cell_size = 0.04;
+  const SyntheticFigure other = synthetic_figure(o);
+  const std::vector<const Mesh*> poses{&run.fig.poses[0].mesh, &other.poses[0].mesh};
+  try {
+    extract_skeleton(poses, run.fig.poses[0].source_vertex);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("pose 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExtractSkeleton, InvalidArgumentsThrow) {
+  const ExtractionRun& run = default_run();
+  const std::vector<const Mesh*> one{&run.fig.poses[0].mesh};
+  EXPECT_THROW(extract_skeleton(one, 0), InvalidInput);
+  const std::vector<const Mesh*> two{&run.fig.poses[0].mesh, &run.fig.poses[1].mesh};
+  EXPECT_THROW(extract_skeleton(two, -3), InvalidInput);
+  ExtractOptions o;
+  o.reference = 5;
+  EXPECT_THROW(extract_skeleton(two, 0, o), InvalidInput);
+}
+
+TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {
+  // A torus with a bump: the harmonic field's Reeb graph has a loop; extraction must cut it and report.
+  const Mesh t = test::torus(2.0, 0.6, 96, 32);
+  const std::vector<const Mesh*> poses{&t, &t};
+  int warnings = 0;
+  Reporter rep;
+  rep.on_log = [&](LogLevel l, const std::string&) { warnings += l == LogLevel::warning; };
+  try {
+    const ExtractResult r = extract_skeleton(poses, 0, {}, rep);
+    EXPECT_GE(r.poses[0].reeb_loops, 1);
+    EXPECT_GE(warnings, 1);
+  } catch (const Error& e) {
+    SUCCEED() << "rejected with a typed error: " << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hskel
