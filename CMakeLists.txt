@@ -33,7 +33,8 @@ add_library(hskel ${HSKEL_SOURCES})
 target_include_directories(hskel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hskel
   PUBLIC Eigen3::Eigen
-  PRIVATE hskel_warnings nlohmann_json::nlohmann_json assimp::assimp TinyGLTF::TinyGLTF
+  # TinyGLTF before Assimp: Assimp (through draco) carries its own, incompatible tinygltf symbols.
+  PRIVATE hskel_warnings nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp
           nanoflann::nanoflann Ceres::ceres)
 if(TARGET SuiteSparse::CHOLMOD)
   target_link_libraries(hskel PRIVATE SuiteSparse::CHOLMOD)

@@ -422,8 +422,13 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   };
   std::vector<int> end_joint(NB, -1);
   for (int b = 0; b < NB; ++b) {
-    if (corr[b].empty())
-      throw SolverFailure("branch " + std::to_string(b) + " has no isocurve common to every pose; use more levels");
+    const bool is_leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
+                                      [&](const SkeletonBranch& c) { return c.parent == b; });
+    // A short internal branch (two saddles a few levels apart) may hold no common isocurve: it then only
+    // joins its two junctions. The root and leaf branches need isocurves for their end joints.
+    if (corr[b].empty() && (is_leaf || trees[R].branches[b].parent < 0))
+      throw SolverFailure("branch " + std::to_string(b) + " has no isocurve common to every pose; use more levels "
+                          "(--levels)");
     int parent;
     if (trees[R].branches[b].parent < 0) {
       JointSpec root;
