@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "hskel/core/error.h"
+#include "hskel/eval/ground_truth.h"
+#include "hskel/eval/skeleton_metrics.h"
 #include "hskel/harmonic/harmonic_field.h"
 #include "hskel/io/read_mesh.h"
 #include "hskel/io/write_mesh.h"
@@ -210,6 +212,19 @@ int main(int argc, char** argv) {
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
   extract->add_flag("--no-refine", x_no_refine, "Skip the bone-length refinement (stage 7)");
 
+  // eval
+  auto* eval = app.add_subcommand("eval", "Score a skeleton.json against a ground-truth TGF rig (CD-J2J, J2B, B2B)");
+  std::string v_in, v_tgf, v_json;
+  std::vector<std::string> v_tmat;
+  double v_tol = 0.05;
+  eval->add_option("RESULT", v_in, "skeleton.json, or the directory holding it")->required();
+  eval->add_option("--tgf", v_tgf, "Ground-truth skeleton (libigl TGF) in the rest pose")->required();
+  eval->add_option("--tmat", v_tmat,
+                   "Per pose of the result, its bone transforms (.Tmat), or 'rest' for the rest pose (default: all rest)");
+  eval->add_option("--tolerance", v_tol, "Matching tolerance / bbox diagonal, for precision and recall")
+      ->capture_default_str();
+  eval->add_option("--json", v_json, "Also write the scores to this JSON file");
+
   // synth
   auto* synth = app.add_subcommand("synth", "Generate a synthetic articulated figure in several poses");
   std::string s_out;
@@ -281,6 +296,57 @@ int main(int argc, char** argv) {
                      ref.V()(source, 1), ref.V()(source, 2), a.reason);
       }
       return run_extract(x_in, meshes, source, x_opts, x_out, read_s, reporter);
+    } else if (eval->parsed()) {
+      std::filesystem::path p(v_in);
+      if (std::filesystem::is_directory(p)) p /= "skeleton.json";
+      std::ifstream in(p);
+      if (!in) throw hskel::IoError(p.string() + ": cannot open");
+      nlohmann::json j;
+      try {
+        in >> j;
+      } catch (const std::exception& e) {
+        throw hskel::IoError(p.string() + ": not valid JSON (" + e.what() + ")");
+      }
+      if (j.value("format", "") != "hskel-skeleton") throw hskel::IoError(p.string() + ": not an hskel skeleton.json");
+      const auto files = j.at("poses").get<std::vector<std::string>>();
+      const size_t N = files.size();
+      if (!v_tmat.empty() && v_tmat.size() != N)
+        throw hskel::InvalidInput("--tmat needs one entry per pose of the result (" + std::to_string(N) + ")");
+      std::vector<int> parent;
+      for (const auto& jt : j.at("joints")) parent.push_back(jt.at("parent").get<int>());
+      const hskel::Skeleton rest = hskel::read_tgf(v_tgf);
+      std::vector<hskel::Skeleton> pred, truth;
+      std::vector<double> diag;
+      for (size_t k = 0; k < N; ++k) {
+        Eigen::MatrixX3d J(parent.size(), 3);
+        for (size_t i = 0; i < parent.size(); ++i) {
+          const auto& q = j["joints"][i]["positions"][k];
+          J.row(i) << q[0].get<double>(), q[1].get<double>(), q[2].get<double>();
+        }
+        pred.push_back(hskel::skeleton_from_parents(J, parent));
+        hskel::Skeleton t = rest;
+        if (!v_tmat.empty() && v_tmat[k] != "rest") t.joints = hskel::posed_joints(rest, hskel::read_tmat(v_tmat[k]));
+        truth.push_back(t);
+        diag.push_back(hskel::read_mesh(files[k]).bbox_diagonal());
+      }
+      const hskel::SkeletonScore sc = hskel::score_skeletons(pred, truth, diag, v_tol);
+      std::printf("%s: %zu poses, %zu joints (truth %ld)\n", p.string().c_str(), N, parent.size(),
+                  static_cast<long>(rest.joints.rows()));
+      std::printf("  CD-J2J %.4f  CD-J2B %.4f  CD-B2B %.4f  (fractions of the bbox diagonal)\n", sc.cd_j2j, sc.cd_j2b,
+                  sc.cd_b2b);
+      std::printf("  precision %.3f  recall %.3f  matched error %.4f  (tolerance %.3f)\n", sc.precision, sc.recall,
+                  sc.matched_error, v_tol);
+      if (!v_json.empty()) {
+        std::ofstream out(v_json);
+        out << nlohmann::json{{"result", p.string()},         {"truth", v_tgf},
+                              {"poses", N},                   {"cd_j2j", sc.cd_j2j},
+                              {"cd_j2b", sc.cd_j2b},          {"cd_b2b", sc.cd_b2b},
+                              {"precision", sc.precision},    {"recall", sc.recall},
+                              {"matched_error", sc.matched_error}, {"tolerance", v_tol}}
+                   .dump(1)
+            << "\n";
+        if (!out) throw hskel::IoError(v_json + ": cannot write");
+      }
     } else if (synth->parsed()) {
       const auto fig = hskel::synthetic_figure(s_opts, reporter);
       hskel::write_synthetic_figure(s_out, fig);

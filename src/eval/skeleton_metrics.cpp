@@ -109,3 +109,28 @@ JointMatching match_joints(const Eigen::MatrixX3d& predicted, const Eigen::Matri
 }
 
 }  // namespace hskel
+
+namespace hskel {
+
+SkeletonScore score_skeletons(const std::vector<Skeleton>& predicted, const std::vector<Skeleton>& truth,
+                              const std::vector<double>& diagonal, double tolerance) {
+  if (predicted.size() != truth.size() || predicted.size() != diagonal.size() || predicted.empty())
+    throw InvalidInput("score_skeletons: one predicted skeleton, one truth and one diagonal per pose expected");
+  SkeletonScore s;
+  s.poses = static_cast<int>(predicted.size());
+  const double n = s.poses;
+  for (size_t k = 0; k < predicted.size(); ++k) {
+    const double d = diagonal[k];
+    if (!(d > 0.0)) throw InvalidInput("score_skeletons: the diagonal must be positive");
+    s.cd_j2j += chamfer_joint_to_joint(predicted[k].joints, truth[k].joints) / d / n;
+    s.cd_j2b += chamfer_joint_to_bone(predicted[k], truth[k]) / d / n;
+    s.cd_b2b += chamfer_bone_to_bone(predicted[k], truth[k], 0.005 * d) / d / n;
+    const JointMatching m = match_joints(predicted[k].joints, truth[k].joints, tolerance * d);
+    s.precision += m.precision / n;
+    s.recall += m.recall / n;
+    s.matched_error += m.mean_error / d / n;
+  }
+  return s;
+}
+
+}  // namespace hskel

@@ -422,21 +422,24 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   };
   std::vector<int> end_joint(NB, -1);
   for (int b = 0; b < NB; ++b) {
-    const bool is_leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
-                                      [&](const SkeletonBranch& c) { return c.parent == b; });
-    // A short internal branch (two saddles a few levels apart) may hold no common isocurve: it then only
-    // joins its two junctions. The root and leaf branches need isocurves for their end joints.
-    if (corr[b].empty() && (is_leaf || trees[R].branches[b].parent < 0))
-      throw SolverFailure("branch " + std::to_string(b) + " has no isocurve common to every pose; use more levels "
-                          "(--levels)");
+    // A short branch (two saddles, or a saddle and a tip, a few levels apart) may hold no isocurve common
+    // to every pose: its end joints then sit on its key nodes (junction, extremity or source vertex).
+    auto key_positions = [&](bool far_end) {
+      std::vector<Eigen::Vector3d> p(N);
+      for (int k = 0; k < N; ++k) {
+        const auto& nodes = trees[k].branches[b].nodes;
+        p[k] = node_position(res.reeb[k], far_end ? nodes.back() : nodes.front());
+      }
+      return p;
+    };
     int parent;
     if (trees[R].branches[b].parent < 0) {
       JointSpec root;
       root.kind = "root";
       root.branch = b;
       root.t = 0;
-      root.position = centre_at(b, 0);
-      root.isovalue = res.reeb[R].nodes[corr[b][0].node[R]].value;
+      root.position = corr[b].empty() ? key_positions(false) : centre_at(b, 0);
+      root.isovalue = corr[b].empty() ? 0.0 : res.reeb[R].nodes[corr[b][0].node[R]].value;
       spec.push_back(root);
       parent = 0;
     } else {
@@ -468,9 +471,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     end.parent = parent;
     if (leaf) {
       end.kind = "tip";
-      end.t = T - 1;
-      end.position = centre_at(b, T - 1);
-      end.isovalue = res.reeb[R].nodes[corr[b][T - 1].node[R]].value;
+      end.t = std::max(0, T - 1);
+      end.position = T > 0 ? centre_at(b, T - 1) : key_positions(true);
+      end.isovalue = T > 0 ? res.reeb[R].nodes[corr[b][T - 1].node[R]].value
+                           : res.reeb[R].nodes[trees[R].branches[b].nodes.back()].value;
     } else {
       end.kind = "junction";
       end.t = T;  // beyond the last isocurve of the branch

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hskel/core/error.h"
+
 namespace hskel {
 namespace {
 
@@ -48,6 +50,32 @@ TEST(SkeletonMetrics, HungarianMatchingPrecisionRecall) {
   ASSERT_EQ(m2.pairs.size(), 2u);
   EXPECT_EQ(m2.pairs[0], (std::pair<int, int>(0, 1)));
   EXPECT_EQ(m2.pairs[1], (std::pair<int, int>(1, 0)));
+}
+
+}  // namespace
+}  // namespace hskel
+
+namespace hskel {
+namespace {
+
+TEST(SkeletonMetrics, ScoreOfIdenticalSkeletonsIsPerfect) {
+  Eigen::MatrixX3d j(3, 3);
+  j << 0, 0, 0, 1, 0, 0, 1, 1, 0;
+  const Skeleton s = skeleton_from_parents(j, {-1, 0, 1});
+  const SkeletonScore sc = score_skeletons({s, s}, {s, s}, {2.0, 2.0});
+  EXPECT_EQ(sc.poses, 2);
+  EXPECT_DOUBLE_EQ(sc.cd_j2j, 0.0);
+  EXPECT_NEAR(sc.cd_b2b, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sc.precision, 1.0);
+  EXPECT_DOUBLE_EQ(sc.recall, 1.0);
+  // Shifting every joint by 0.1 along z: every distance is 0.1, i.e. 0.05 of the diagonal 2.
+  Eigen::MatrixX3d k = j;
+  k.col(2).array() += 0.1;
+  const SkeletonScore sh = score_skeletons({skeleton_from_parents(k, {-1, 0, 1})}, {s}, {2.0});
+  EXPECT_NEAR(sh.cd_j2j, 0.05, 1e-12);
+  EXPECT_NEAR(sh.cd_j2b, 0.05, 1e-12);
+  EXPECT_NEAR(sh.cd_b2b, 0.05, 1e-12);
+  EXPECT_THROW(score_skeletons({s}, {s, s}, {1.0}), InvalidInput);
 }
 
 }  // namespace

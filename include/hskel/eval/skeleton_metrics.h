@@ -39,3 +39,20 @@ struct JointMatching {
 JointMatching match_joints(const Eigen::MatrixX3d& predicted, const Eigen::MatrixX3d& truth, double tolerance);
 
 }  // namespace hskel
+
+namespace hskel {
+
+struct SkeletonScore {
+  // Means over the poses, each distance divided by that pose's bounding-box diagonal.
+  double cd_j2j = 0.0, cd_j2b = 0.0, cd_b2b = 0.0;
+  double precision = 0.0, recall = 0.0;  // Hungarian matching within `tolerance` x diagonal
+  double matched_error = 0.0;            // mean distance of the matched pairs / diagonal
+  int poses = 0;
+};
+
+// Scores predicted skeletons against the truth, pose by pose. predicted, truth and diagonal have one entry
+// per pose. Throws InvalidInput on size mismatch.
+SkeletonScore score_skeletons(const std::vector<Skeleton>& predicted, const std::vector<Skeleton>& truth,
+                              const std::vector<double>& diagonal, double tolerance = 0.05);
+
+}  // namespace hskel

@@ -35,7 +35,7 @@ namespace hskel {
 
 struct HarmonicFieldOptions {
   // Relative persistence a maximum of p needs to count as an extremity (fraction of the range of p).
-  double min_persistence = 0.04;
+  double min_persistence = 0.01;
   // Maxima closer than this (geodesic, as a fraction of sqrt(surface area)) to a higher one are merged.
   double cluster_radius = 0.1;
   // Extremities whose geodesic distance to the source differs by at most this fraction share a value.
