@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "hskel/core/error.h"
+#include "hskel/core/parallel_for.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/skeleton/skeleton_tree.h"
@@ -184,29 +185,27 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // Operators and factorisations, once per pose.
   auto t0 = Clock::now();
   std::vector<PoseGeometry> geo(N);
-  for (int k = 0; k < N; ++k) {
-    geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic);
-    reporter.progress("operators", (k + 1.0) / N);
-  }
+  parallel_for(N, options.threads, [&](int k) { geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic); });
+  reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
   if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
     reporter.warn("the source vertex is not on the reference's largest component");
 
   // 1. Source on every pose.
   t0 = Clock::now();
-  for (int k = 0; k < N; ++k) {
+  parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     if (k == R) {
       pr.source_vertex = source_vertex;
       pr.source_method = "given";
-      continue;
+      return;
     }
     const SourceMatch m = map_source(geo[R], source_vertex, geo[k], options.map_source);
     pr.source_vertex = m.vertex;
     pr.source_method = m.method;
     pr.source_error = m.descriptor_error;
-    reporter.progress("map source", (k + 1.0) / N);
-  }
+  });
+  reporter.progress("map source", 1.0);
   res.timings.map_source = seconds_since(t0);
 
   // 2-3. The reference's constraints, matched on every pose; harmonic function per pose.
@@ -223,7 +222,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                   std::to_string(groups) + " symmetry groups");
   }
   res.f.resize(N);
-  for (int k = 0; k < N; ++k) {
+  std::vector<int> swaps(N, 0);
+  parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
     for (int c : m.vertex_component()) pr.excluded_vertices += c != m.vertex_component()[pr.source_vertex];
@@ -235,24 +235,26 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                                                   options.map_source.quantiles);
       pr.extremity_vertices = em.vertices;
       pr.extremity_mismatch = em.max_mismatch;
-      if (em.mirror_swaps > 0)
-        reporter.debug(pose_name(k) + ": " + std::to_string(em.mirror_swaps) + " mirror pair(s) swapped");
+      swaps[k] = em.mirror_swaps;
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
     res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic);
-    if (pr.excluded_vertices > 0)
-      reporter.warn(pose_name(k) + ": " + std::to_string(pr.excluded_vertices) +
+  });
+  for (int k = 0; k < N; ++k) {
+    if (swaps[k] > 0) reporter.debug(pose_name(k) + ": " + std::to_string(swaps[k]) + " mirror pair(s) swapped");
+    if (res.poses[k].excluded_vertices > 0)
+      reporter.warn(pose_name(k) + ": " + std::to_string(res.poses[k].excluded_vertices) +
                     " vertices on other components (small shells) are left out of the skeleton");
-    reporter.progress("harmonic", (k + 1.0) / N);
   }
+  reporter.progress("harmonic", 1.0);
   res.timings.harmonic += seconds_since(t0);
 
   // 4. Reeb graphs, trees, topological filter.
   t0 = Clock::now();
   res.reeb.resize(N);
   std::vector<SkeletonTree> trees(N);
-  for (int k = 0; k < N; ++k) {
+  parallel_for(N, options.threads, [&](int k) {
     res.reeb[k] = reeb_graph(*poses[k], res.f[k], geo[k].ops.mean_curvature, geo[k].ops.gaussian_curvature,
                              options.reeb);
     const ReebGraph& g = res.reeb[k];
@@ -260,11 +262,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     res.poses[k].reeb_key_nodes = static_cast<int>(g.key_nodes.size());
     res.poses[k].reeb_loops = g.num_loops;
     trees[k] = skeleton_tree(g, res.poses[k].source_vertex, res.poses[k].extremity_vertices);
+  });
+  for (int k = 0; k < N; ++k)
     if (trees[k].dropped_loops > 0)
       reporter.warn(pose_name(k) + ": the Reeb graph has " + std::to_string(trees[k].dropped_loops) +
                     " loop(s) (a handle, genus > 0); the branch closing each loop is left out of the skeleton");
-    reporter.progress("reeb graph", (k + 1.0) / N);
-  }
+  reporter.progress("reeb graph", 1.0);
   const std::vector<std::vector<int>> keep = consensus_leaf_sets(trees);
   if (keep.empty() || keep.front().size() != res.constraints.size())
     throw SolverFailure("the poses' Reeb graphs share no common branch structure");

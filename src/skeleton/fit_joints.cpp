@@ -131,6 +131,7 @@ bool FitJointsOptions::is_valid(std::string* why) const {
   if (!(lambda >= 0.0)) return fail("lambda must be >= 0");
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (max_points_per_curve < 1) return fail("max_points_per_curve must be >= 1");
+  if (max_curves_per_bone < 1) return fail("max_curves_per_bone must be >= 1");
   if (num_threads < 1) return fail("num_threads must be >= 1");
   return true;
 }
@@ -177,8 +178,16 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
       sizes.push_back(1);
     }
   };
-  // Isocurve terms.
+  // Isocurve terms, at most max_curves_per_bone per bone, evenly spread.
+  std::vector<int> per_bone(nj, 0), seen(nj, 0);
+  for (const auto& c : input.curves)
+    if (c.bone >= 0 && c.bone < nj) ++per_bone[c.bone];
   for (const auto& c : input.curves) {
+    if (c.bone >= 0 && c.bone < nj) {
+      const int i = seen[c.bone]++, n = per_bone[c.bone], m = options.max_curves_per_bone;
+      // Keep curve i when it is the first of its bucket among m buckets.
+      if (n > m && (static_cast<long>(i) * m) / n == (static_cast<long>(i - 1) * m) / n && i > 0) continue;
+    }
     if (c.bone < 0 || c.bone >= nj || c.bone == L.root)
       throw InvalidInput("fit_joints: a curve refers to bone " + std::to_string(c.bone) + ", which does not exist");
     if (static_cast<int>(c.points.size()) != np) throw InvalidInput("fit_joints: a curve lacks points for some pose");
@@ -223,6 +232,7 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
 
   ceres::Solver::Options so;
   so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   so.num_threads = options.num_threads;
   so.logging_type = ceres::SILENT;

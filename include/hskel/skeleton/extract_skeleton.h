@@ -57,6 +57,9 @@ struct ExtractOptions {
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
   bool refine = true;                     // stage 7
+  // Poses are processed on up to this many threads (0 = all cores); the reporter is only called from the
+  // calling thread.
+  int threads = 0;
   FitJointsOptions fit;
 
   bool is_valid(std::string* why) const;

@@ -32,8 +32,12 @@ struct FitJointsOptions {
   // (both in squared lengths).
   double lambda = 0.1;
   int max_iterations = 100;
-  // Curves are subsampled to at most this many points per pose.
-  int max_points_per_curve = 16;
+  // Stop when an iteration lowers the cost by less than this fraction (Ceres function_tolerance).
+  double function_tolerance = 1e-4;
+  // Curves are subsampled to at most this many points per pose, and to at most this many curves per bone
+  // (evenly along the bone), which bounds the cost whatever the number of levels.
+  int max_points_per_curve = 10;
+  int max_curves_per_bone = 12;
   int num_threads = 2;
 
   bool is_valid(std::string* why) const;
