@@ -48,7 +48,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatr
   }
   std::vector<int> fixed = pins_;
   fixed.insert(fixed.end(), unreferenced.begin(), unreferenced.end());
-  poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
+  if (options.own_poisson_solver) poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
 
   const auto& V = mesh.V();
   const auto& F = mesh.F();
@@ -67,7 +67,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatr
 
 HeatGeodesicSolver::~HeatGeodesicSolver() = default;
 
-Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) const {
+Eigen::VectorXd HeatGeodesicSolver::divergence(const std::vector<int>& sources) const {
   const Mesh& mesh = *mesh_;
   const int n = mesh.num_vertices();
   if (sources.empty()) throw InvalidInput("heat geodesic: no source vertex given");
@@ -98,7 +98,24 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
       div[i] += cot_(f, (k + 2) % 3) * e1.dot(X) + cot_(f, (k + 1) % 3) * e2.dot(X);
     }
   }
-  Eigen::VectorXd phi = poisson_->solve(-div);
+  return div;
+}
+
+Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) const {
+  if (!poisson_) throw InvalidInput("heat geodesic: built without its own Poisson solver; use distance_with");
+  const Eigen::VectorXd div = divergence(sources);
+  return finish(poisson_->solve(-div), sources);
+}
+
+Eigen::VectorXd HeatGeodesicSolver::distance_with(const CholeskySolver& poisson, const std::vector<int>& sources) const {
+  if (poisson.size() != mesh_->num_vertices()) throw InvalidInput("distance_with: the solver's size is not the mesh's");
+  const Eigen::VectorXd div = divergence(sources);
+  return finish(poisson.solve(-div), sources);
+}
+
+Eigen::VectorXd HeatGeodesicSolver::finish(Eigen::VectorXd phi, const std::vector<int>& sources) const {
+  const Mesh& mesh = *mesh_;
+  const int n = mesh.num_vertices();
   // Shift each component so that its nearest source is at 0; source-less components are unreachable.
   const int nc = mesh.num_components();
   std::vector<double> offset(nc, std::numeric_limits<double>::infinity());

@@ -99,7 +99,8 @@ std::vector<std::pair<int, double>> constraint_disc(const Mesh& mesh, int center
 }
 
 Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
-                              const HarmonicFieldOptions& options) {
+                              const HarmonicFieldOptions& options,
+                              std::shared_ptr<const CholeskySolver>* factorisation) {
   check_source(mesh, source);
   const int comp = mesh.vertex_component()[source];
   std::vector<int> fixed = vertices_outside(mesh, comp);
@@ -110,13 +111,15 @@ Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int so
   Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<int>(fixed.size()));
   for (size_t i = 0; i < disc.size(); ++i) values[outside + i] = kDiscSlope * disc[i].second / std::max(radius, 1e-300);
   const Eigen::VectorXd rhs = ops.vertex_area.cwiseProduct(ops.mean_curvature);
-  Eigen::VectorXd p = CholeskySolver(ops.L, fixed, options.solver).solve(rhs, values);
+  auto solver = std::make_shared<const CholeskySolver>(ops.L, fixed, options.solver);
+  Eigen::VectorXd p = solver->solve(rhs, values);
+  if (factorisation) *factorisation = solver;
   mark_outside_nan(mesh, comp, p);
   return p;
 }
 
 std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& ops, const Eigen::VectorXd& p,
-                                        int source, const HeatGeodesicSolver& geodesic,
+                                        int source, const Eigen::VectorXd& from_source,
                                         const HarmonicFieldOptions& options) {
   std::string why;
   if (!options.is_valid(&why)) throw InvalidInput("harmonic field options: " + why);
@@ -128,22 +131,21 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
   for (const auto& m : persistent_maxima(mesh, p, comp, options.min_persistence))
     if (m.vertex != source) candidates.push_back(m);
 
-  const Eigen::VectorXd from_source = geodesic.distance({source});
+  if (from_source.size() != mesh.num_vertices())
+    throw InvalidInput("find_extremities: from_source must have one value per vertex");
   const double radius = options.cluster_radius * std::sqrt(ops.vertex_area.sum());
   std::vector<Extremity> kept;
-  std::vector<Eigen::VectorXd> kept_distance;
+  std::vector<bool> covered(mesh.num_vertices(), false);  // within the cluster radius of a kept maximum
   for (const auto& [v, persistence] : candidates) {  // decreasing p
-    bool merged = false;
-    for (const auto& d : kept_distance)
-      if (d[v] < radius) merged = true;
-    if (merged) continue;
+    if (covered[v]) continue;
     Extremity e;
     e.vertex = v;
     e.poisson = p[v];
     e.persistence = persistence;
     e.geodesic = from_source[v];
     kept.push_back(e);
-    if (options.cluster_radius > 0.0) kept_distance.push_back(geodesic.distance({v}));
+    if (radius > 0.0)
+      for (const auto& [u, d] : constraint_disc(mesh, v, radius)) covered[u] = true;
   }
 
   // Symmetry groups: sorted by geodesic distance to the source, a group holds the extremities within
@@ -233,13 +235,20 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   reporter.progress("harmonic", 0.25);
 
   t0 = Clock::now();
-  r.poisson = poisson_field(mesh, r.operators, source, options);
+  std::shared_ptr<const CholeskySolver> poisson_solver;
+  r.poisson = poisson_field(mesh, r.operators, source, options, &poisson_solver);
   r.seconds_poisson = seconds_since(t0);
   reporter.progress("harmonic", 0.5);
 
   t0 = Clock::now();
-  const HeatGeodesicSolver geodesic(mesh, r.operators.L, r.operators.vertex_area, options.geodesic);
-  r.extremities = find_extremities(mesh, r.operators, r.poisson, source, geodesic, options);
+  // The heat method's Poisson step reuses the Poisson field's factorisation (L with the source disc fixed):
+  // one factorisation fewer; distances are then measured from the disc, a constant offset of at most its
+  // radius, which neither the clustering nor the symmetry test notices.
+  HeatGeodesicOptions go = options.geodesic;
+  go.own_poisson_solver = false;
+  const HeatGeodesicSolver geodesic(mesh, r.operators.L, r.operators.vertex_area, go);
+  const Eigen::VectorXd from_source = geodesic.distance_with(*poisson_solver, {source});
+  r.extremities = find_extremities(mesh, r.operators, r.poisson, source, from_source, options);
   r.seconds_extremities = seconds_since(t0);
   int groups = 0;
   for (const auto& e : r.extremities) groups = std::max(groups, e.symmetry_group + 1);

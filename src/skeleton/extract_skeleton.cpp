@@ -212,7 +212,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   t0 = Clock::now();
   {
     const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.harmonic);
-    res.constraints = find_extremities(ref_mesh, geo[R].ops, p, source_vertex, *geo[R].geodesic, options.harmonic);
+    res.constraints = find_extremities(ref_mesh, geo[R].ops, p, source_vertex,
+                                       geo[R].geodesic->distance({source_vertex}), options.harmonic);
   }
   if (res.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
   {

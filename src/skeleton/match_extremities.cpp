@@ -38,7 +38,8 @@ ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const 
   HarmonicFieldOptions o = options;
   o.min_persistence *= 0.5;
   const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o);
-  const std::vector<Extremity> cand = find_extremities(*pose.mesh, pose.ops, p, pose_source, *pose.geodesic, o);
+  const std::vector<Extremity> cand =
+      find_extremities(*pose.mesh, pose.ops, p, pose_source, pose.geodesic->distance({pose_source}), o);
   const int nr = static_cast<int>(ref_ext.size()), nc = static_cast<int>(cand.size());
   if (nc < nr) {
     std::ostringstream msg;

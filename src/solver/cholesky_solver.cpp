@@ -55,18 +55,28 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
   const int nfree = static_cast<int>(impl_->free_index.size());
   if (nfree == 0) return;
 
-  std::vector<Eigen::Triplet<double>> tII, tIC;
-  for (int col = 0; col < A.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it) {
-      const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
-      if (local[r] < 0) continue;
-      if (local[c] >= 0)
-        tII.emplace_back(local[r], local[c], it.value());
-      else
-        tIC.emplace_back(local[r], role[c], it.value());
-    }
+  // A_II is assembled column by column, lower triangle only (all the factorisations read), without sorting:
+  // the free renumbering is monotonic, so the rows of a column stay in order.
   Eigen::SparseMatrix<double> A_II(nfree, nfree);
-  A_II.setFromTriplets(tII.begin(), tII.end());
+  {
+    Eigen::VectorXi count = Eigen::VectorXi::Zero(nfree);
+    for (int col = 0; col < A.outerSize(); ++col) {
+      if (local[col] < 0) continue;
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
+        if (local[it.row()] >= local[col]) ++count[local[col]];
+    }
+    A_II.reserve(count);
+    for (int col = 0; col < A.outerSize(); ++col) {
+      if (local[col] < 0) continue;
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
+        if (local[it.row()] >= local[col]) A_II.insert(local[it.row()], local[col]) = it.value();
+    }
+    A_II.makeCompressed();
+  }
+  std::vector<Eigen::Triplet<double>> tIC;
+  for (size_t k = 0; k < fixed_.size(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, fixed_[k]); it; ++it)
+      if (local[it.row()] >= 0) tIC.emplace_back(local[it.row()], static_cast<int>(k), it.value());
   impl_->A_IC.resize(nfree, static_cast<int>(fixed_.size()));
   impl_->A_IC.setFromTriplets(tIC.begin(), tIC.end());
 

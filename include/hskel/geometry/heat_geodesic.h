@@ -21,6 +21,9 @@ namespace hskel {
 struct HeatGeodesicOptions {
   // Diffusion time t = (t_factor * mean edge length)^2; 1 is the value recommended by Crane et al.
   double t_factor = 1.0;
+  // Factor L for the Poisson step here. Off when the caller solves it with its own factorisation of L
+  // (distance_with), which saves one factorisation per mesh.
+  bool own_poisson_solver = true;
   CholeskySolverOptions solver;
 };
 
@@ -35,8 +38,16 @@ class HeatGeodesicSolver {
   // out-of-range source list.
   Eigen::VectorXd distance(const std::vector<int>& sources) const;
 
+  // As distance(), with the Poisson step solved by `poisson`, a factorisation of the same L whose fixed
+  // vertices (held at 0) contain the sources: the result is the distance to that fixed set (e.g. the
+  // Poisson field's source disc, reused instead of factoring L once more).
+  Eigen::VectorXd distance_with(const CholeskySolver& poisson, const std::vector<int>& sources) const;
+
  private:
   const Mesh* mesh_;
+  Eigen::VectorXd divergence(const std::vector<int>& sources) const;
+  Eigen::VectorXd finish(Eigen::VectorXd phi, const std::vector<int>& sources) const;
+
   std::unique_ptr<CholeskySolver> heat_, poisson_;
   std::vector<int> pins_;               // one vertex per component for the Poisson solve
   Eigen::MatrixX3d cot_;                // #F by 3: 1/2 cot of the angle at each corner

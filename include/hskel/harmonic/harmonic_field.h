@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,12 +70,16 @@ MeshOperators mesh_operators(const Mesh& mesh);
 
 // p with L p = M H, p(source) = 0 on the source's component (NaN elsewhere). Throws InvalidInput for a
 // bad source, SolverFailure if the solve fails.
+// `factorisation` (optional) receives the factored L with the source disc fixed, for reuse (e.g. by
+// HeatGeodesicSolver::distance_with).
 Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int source,
-                              const HarmonicFieldOptions& options = {});
+                              const HarmonicFieldOptions& options = {},
+                              std::shared_ptr<const CholeskySolver>* factorisation = nullptr);
 
-// Extremities of p (steps 2-3 above), highest p first. `geodesic` answers distance queries on `mesh`.
+// Extremities of p (steps 2-3 above), highest p first. from_source: #V geodesic distance to the source.
+// Clustering measures distances along mesh edges within the (small) cluster radius.
 std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& ops, const Eigen::VectorXd& p,
-                                        int source, const HeatGeodesicSolver& geodesic,
+                                        int source, const Eigen::VectorXd& from_source,
                                         const HarmonicFieldOptions& options = {});
 
 // f with L f = 0, f(source) = 0, f(e.vertex) = e.value; values are used as given (normalise them first).
