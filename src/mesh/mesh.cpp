@@ -8,23 +8,9 @@
 #include <unordered_map>
 
 #include "hskel/core/error.h"
+#include "hskel/core/union_find.h"
 
 namespace hskel {
-namespace {
-
-// Small union-find used for components and fans.
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
-
-}  // namespace
-
 std::vector<std::string> MeshReport::describe() const {
   std::vector<std::string> out;
   auto add = [&](int n, const char* what) {

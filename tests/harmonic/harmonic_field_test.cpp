@@ -66,7 +66,9 @@ TEST(HarmonicField, NormalisedWithMaximumPrincipleAndSymmetricValues) {
   for (const auto& e : r.extremities)
     for (const auto& [v, d] : constraint_disc(pose.mesh, e.vertex, radius)) fixed[v] = true;
   for (int i = 0; i < pose.mesh.num_vertices(); ++i)
-    if (!fixed[i]) EXPECT_NEAR(Lf[i], 0.0, 1e-9);
+    if (!fixed[i]) {
+      EXPECT_NEAR(Lf[i], 0.0, 1e-9);
+    }
 }
 
 TEST(HarmonicField, SecondComponentGetsNaNAndWarning) {
