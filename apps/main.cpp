@@ -211,6 +211,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
   extract->add_flag("--no-refine", x_no_refine, "Skip the bone-length refinement (stage 7)");
+  extract->add_option("--pose-sources", x_opts.pose_sources,
+                      "Explicit source vertex per pose (one per pose, -1 = map from the reference)")
+      ->delimiter(',');
 
   // eval
   auto* eval = app.add_subcommand("eval", "Score a skeleton.json against a ground-truth TGF rig (CD-J2J, J2B, B2B)");

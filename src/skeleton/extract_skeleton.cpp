@@ -193,8 +193,21 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // 1. Source on every pose.
   t0 = Clock::now();
+  if (!options.pose_sources.empty() && static_cast<int>(options.pose_sources.size()) != N)
+    throw InvalidInput("pose_sources needs one entry per pose (" + std::to_string(N) + "), got " +
+                       std::to_string(options.pose_sources.size()));
+  for (int k = 0; k < static_cast<int>(options.pose_sources.size()); ++k) {
+    const int v = options.pose_sources[k];
+    if (v < -1 || v >= poses[k]->num_vertices())
+      throw InvalidInput(pose_name(k) + ": explicit source vertex " + std::to_string(v) + " is out of range");
+  }
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
+    if (k != R && !options.pose_sources.empty() && options.pose_sources[k] >= 0) {
+      pr.source_vertex = options.pose_sources[k];
+      pr.source_method = "given";
+      return;
+    }
     if (k == R) {
       pr.source_vertex = source_vertex;
       pr.source_method = "given";

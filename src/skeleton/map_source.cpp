@@ -104,8 +104,23 @@ SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& 
     const double e = relative_error(pt.descriptor[j], Ds);
     if (e < best) best = e, start_tip = static_cast<int>(j);
   }
-  // Trilateration near that tip: minimise sum over matched tips of (d_pose(x, t'_j) - d_ref(s, t_j))^2.
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
+  // A source on a tip (the usual nose) maps to the pose tip whose descriptor matches that tip's: tips are
+  // the best-localised points of a shape, and the trilateration below would only blur them.
+  int ref_tip = -1;
+  double ref_tip_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < rt.vertex.size(); ++i)
+    if (ds[rt.vertex[i]] < ref_tip_d) ref_tip_d = ds[rt.vertex[i]], ref_tip = static_cast<int>(i);
+  if (ref_tip >= 0 && ref_tip_d <= o.tip_snap * scale) {
+    int tip = 0;
+    double e_best = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < pt.vertex.size(); ++j) {
+      const double e = relative_error(pt.descriptor[j], rt.descriptor[ref_tip]);
+      if (e < e_best) e_best = e, tip = static_cast<int>(j);
+    }
+    return {pt.vertex[tip], relative_error(pt.descriptor[tip], Ds), "descriptor"};
+  }
+  // Trilateration near that tip: minimise sum over matched tips of (d_pose(x, t'_j) - d_ref(s, t_j))^2.
   const Eigen::VectorXd& from_start = pt.distance[start_tip];
   double radius = 0.25 * pscale;
   for (const auto& [ri, pj] : pairs)

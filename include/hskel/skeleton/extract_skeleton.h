@@ -26,6 +26,8 @@ namespace hskel {
 
 struct ExtractOptions {
   int reference = 0;                      // index of the reference pose
+  // Optional explicit source vertex per pose (empty, or one entry per pose; -1 = map it from the reference).
+  std::vector<int> pose_sources;
   HarmonicFieldOptions harmonic;          // boundary constraints (on the reference)
   MapSourceOptions map_source;
   ReebGraphOptions reeb;                  // num_levels = 200 by default

@@ -5,7 +5,8 @@
 //   tips         persistent maxima of the centricity c(x) = mean geodesic distance from x to a few
 //                farthest-point samples (protrusion tips: nose, feet, tail ...);
 //   descriptor   of a point x: area-weighted quantiles of the geodesic distance from x, over sqrt(area);
-//   match        the reference source's descriptor against the pose's tips; then refined by trilateration:
+//   match        a source within tip_snap of a reference tip maps to the pose tip with that tip's descriptor;
+//                otherwise the source's descriptor is matched against the pose's tips, then refined by trilateration:
 //                the pose vertex near that tip whose geodesic distances to the pose's tips best reproduce
 //                the reference source's distances to the matching reference tips.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
@@ -22,6 +23,7 @@ struct MapSourceOptions {
   int farthest_samples = 6;       // samples of the centricity function
   double tip_persistence = 0.04;  // relative persistence of a tip of the centricity
   int quantiles = 24;             // descriptor length
+  double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip
   double pair_tolerance = 0.04;   // choose_source: relative descriptor difference of mirror tips
   double head_radius = 0.15;      // choose_source: neighbourhood radius / sqrt(area)
   bool is_valid(std::string* why) const;
