@@ -16,6 +16,7 @@
 #include "hskel/eval/ground_truth.h"
 #include "hskel/eval/skeleton_metrics.h"
 #include "hskel/harmonic/harmonic_field.h"
+#include "hskel/io/gltf_animation.h"
 #include "hskel/io/read_mesh.h"
 #include "hskel/io/write_mesh.h"
 #include "hskel/io/write_skeleton.h"
@@ -245,6 +246,15 @@ int main(int argc, char** argv) {
   std::string e_out = "example";
   example->add_option("-o,--output", e_out, "Output directory")->capture_default_str();
 
+  // pose-gltf
+  auto* pose_gltf = app.add_subcommand("pose-gltf", "Pose a skinned, animated glTF/GLB by linear blend skinning");
+  std::string g_in, g_anim, g_out;
+  int g_frames = 8;
+  pose_gltf->add_option("FILE", g_in, "Skinned glTF file (.gltf or .glb)")->required();
+  pose_gltf->add_option("--animation", g_anim, "Name of the animation to sample")->required();
+  pose_gltf->add_option("--frames", g_frames, "Evenly spaced frames over the animation")->capture_default_str();
+  pose_gltf->add_option("-o,--output", g_out, "Output directory (pose_NN.obj, skeleton_truth.json)")->required();
+
 #ifdef HSKEL_HAVE_CGAL
   auto* remesh = app.add_subcommand("remesh", "Isotropic remeshing (CGAL) to give a pose its own triangulation");
   std::string r_in, r_out;
@@ -377,6 +387,15 @@ int main(int argc, char** argv) {
       write_harmonic((std::filesystem::path(e_out) / "pose_00.harmonic.ply").string(), pose0.mesh, r);
       return run_extract(files, meshes, pose0.source_vertex, {}, (std::filesystem::path(e_out) / "skeleton").string(),
                          0.0, reporter);
+    } else if (pose_gltf->parsed()) {
+      const hskel::GltfSkinnedMesh skinned = hskel::read_gltf_skin(g_in);
+      const auto frames = hskel::pose_gltf_animation(skinned, g_anim, g_frames);
+      const auto files = hskel::write_posed_frames(g_out, skinned, g_anim, frames, reporter);
+      std::printf("%s: %zu joints, %zu corners, %ld triangles; animation '%s' -> %zu poses in %s\n", g_in.c_str(),
+                  skinned.joint_names.size(), static_cast<size_t>(skinned.rest_vertices.rows()),
+                  static_cast<long>(skinned.faces.rows()), g_anim.c_str(), files.size(), g_out.c_str());
+      for (size_t k = 0; k < frames.size(); ++k) std::printf("  %s  t = %.4f s\n", files[k].c_str(), frames[k].time);
+      std::printf("  ground truth -> %s/skeleton_truth.json\n", g_out.c_str());
     }
 #ifdef HSKEL_HAVE_CGAL
     else if (remesh->parsed()) {

@@ -6,12 +6,12 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstring>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "hskel/core/error.h"
@@ -144,9 +144,11 @@ GltfNode read_node(const tinygltf::Node& node) {
       for (int r = 0; r < 4; ++r) n.matrix(r, c) = node.matrix[4 * c + r];  // column-major in glTF
     return n;
   }
-  if (node.translation.size() == 3) n.translation = {node.translation[0], node.translation[1], node.translation[2]};
+  if (node.translation.size() == 3)
+    n.translation = {node.translation[0], node.translation[1], node.translation[2]};
   if (node.rotation.size() == 4)
-    n.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized();
+    n.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])
+                     .normalized();
   if (node.scale.size() == 3) n.scale = {node.scale[0], node.scale[1], node.scale[2]};
   return n;
 }
@@ -163,7 +165,8 @@ Eigen::VectorXd sample_channel(const GltfChannel& ch, double t) {
   auto value = [&](int k) -> Eigen::VectorXd { return ch.values.row(cubic ? 3 * k + 1 : k).transpose(); };
   if (K == 1 || t <= T.front()) return value(0);
   if (t >= T.back()) return value(K - 1);
-  const int k = static_cast<int>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;  // T[k] <= t < T[k+1]
+  const int k =
+      static_cast<int>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;  // T[k] <= t < T[k+1]
   const double dt = T[k + 1] - T[k];
   const double s = dt > 0.0 ? (t - T[k]) / dt : 0.0;
   const bool rotation = ch.path == GltfChannelPath::rotation;
@@ -173,7 +176,8 @@ Eigen::VectorXd sample_channel(const GltfChannel& ch, double t) {
     case GltfInterpolation::linear: {
       if (!rotation) return (1.0 - s) * value(k) + s * value(k + 1);
       // Eigen's slerp takes the shorter arc, as the spec asks.
-      const Eigen::Quaterniond q = quat_row(ch.values, k).normalized().slerp(s, quat_row(ch.values, k + 1).normalized());
+      const Eigen::Quaterniond q =
+          quat_row(ch.values, k).normalized().slerp(s, quat_row(ch.values, k + 1).normalized());
       return Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
     }
     case GltfInterpolation::cubic_spline: {
@@ -208,7 +212,8 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
       fail("tinygltf is shadowed by the incompatible copy in " + shadow + " (link order); cannot read skins");
     const std::string ext = std::filesystem::path(path).extension().string();
     std::string lower = ext;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (!std::filesystem::exists(path)) fail("file not found");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skip_image, nullptr);
@@ -242,7 +247,8 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
     for (int n = 0; n < num_nodes && node_index < 0; ++n) {
       const auto& node = model.nodes[n];
       if (node.skin < 0 || node.mesh < 0) continue;
-      if (node.mesh >= static_cast<int>(model.meshes.size()) || node.skin >= static_cast<int>(model.skins.size()))
+      if (node.mesh >= static_cast<int>(model.meshes.size()) ||
+          node.skin >= static_cast<int>(model.skins.size()))
         fail("node " + std::to_string(n) + " refers to a mesh or skin that does not exist");
       const auto& prims = model.meshes[node.mesh].primitives;
       for (size_t p = 0; p < prims.size(); ++p)
@@ -293,10 +299,12 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
     std::vector<int> joint_of_node(num_nodes, -1);
     for (int j = 0; j < nj; ++j) {
       const int n = skin.joints[j];
-      if (n < 0 || n >= num_nodes) fail("skin joint " + std::to_string(j) + " refers to a node that does not exist");
+      if (n < 0 || n >= num_nodes)
+        fail("skin joint " + std::to_string(j) + " refers to a node that does not exist");
       out.joint_node.push_back(n);
       joint_of_node[n] = j;
-      out.joint_names.push_back(model.nodes[n].name.empty() ? "joint_" + std::to_string(j) : model.nodes[n].name);
+      out.joint_names.push_back(model.nodes[n].name.empty() ? "joint_" + std::to_string(j)
+                                                            : model.nodes[n].name);
     }
     for (int j = 0; j < nj; ++j) {
       int p = out.nodes[out.joint_node[j]].parent;
@@ -314,8 +322,8 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
     for (Eigen::Index v = 0; v < nv; ++v) {
       for (int k = 0; k < 4; ++k)
         if (out.weights4(v, k) != 0.0 && (out.joints4(v, k) < 0 || out.joints4(v, k) >= nj))
-          fail(what + " vertex " + std::to_string(v) + " refers to joint " + std::to_string(out.joints4(v, k)) +
-               " of a skin with " + std::to_string(nj));
+          fail(what + " vertex " + std::to_string(v) + " refers to joint " +
+               std::to_string(out.joints4(v, k)) + " of a skin with " + std::to_string(nj));
       const double sum = out.weights4.row(v).sum();
       if (!(sum > 0.0)) fail(what + " vertex " + std::to_string(v) + " has no positive skinning weight");
       out.weights4.row(v) /= sum;  // the spec asks for sum 1; quantised weights are off by rounding
@@ -339,11 +347,13 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
           g.path = GltfChannelPath::scale;
         else
           continue;  // morph-target weights do not move joints
-        if (ch.target_node < 0 || ch.target_node >= num_nodes) fail(cw + " targets a node that does not exist");
+        if (ch.target_node < 0 || ch.target_node >= num_nodes)
+          fail(cw + " targets a node that does not exist");
         if (ch.sampler < 0 || ch.sampler >= static_cast<int>(anim.samplers.size()))
           fail(cw + " refers to a sampler that does not exist");
         g.node = ch.target_node;
-        if (out.nodes[g.node].has_matrix) fail(cw + " animates node " + std::to_string(g.node) + ", which has a matrix");
+        if (out.nodes[g.node].has_matrix)
+          fail(cw + " animates node " + std::to_string(g.node) + ", which has a matrix");
         const auto& sampler = anim.samplers[ch.sampler];
         if (sampler.interpolation == "STEP")
           g.interpolation = GltfInterpolation::step;
@@ -381,16 +391,19 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
 int find_gltf_animation(const GltfSkinnedMesh& skinned, const std::string& animation_name) {
   for (size_t a = 0; a < skinned.animations.size(); ++a)
     if (skinned.animations[a] == animation_name) return static_cast<int>(a);
-  throw IoError(skinned.source + ": no animation named '" + animation_name + "' (" + available(skinned) + ")");
+  throw IoError(skinned.source + ": no animation named '" + animation_name + "' (" + available(skinned) +
+                ")");
 }
 
-std::vector<Eigen::Matrix4d> gltf_node_transforms(const GltfSkinnedMesh& skinned, int animation, double time) {
+std::vector<Eigen::Matrix4d> gltf_node_transforms(const GltfSkinnedMesh& skinned, int animation,
+                                                  double time) {
   if (animation >= static_cast<int>(skinned.clips.size()))
     throw InvalidInput("animation index " + std::to_string(animation) + " is out of range");
   const int n = static_cast<int>(skinned.nodes.size());
   std::vector<Eigen::Vector3d> T(n), S(n);
   std::vector<Eigen::Quaterniond> R(n);
-  for (int i = 0; i < n; ++i) T[i] = skinned.nodes[i].translation, R[i] = skinned.nodes[i].rotation, S[i] = skinned.nodes[i].scale;
+  for (int i = 0; i < n; ++i)
+    T[i] = skinned.nodes[i].translation, R[i] = skinned.nodes[i].rotation, S[i] = skinned.nodes[i].scale;
   if (animation >= 0)
     for (const auto& ch : skinned.clips[animation].channels) {
       const Eigen::VectorXd v = sample_channel(ch, time);
@@ -403,7 +416,8 @@ std::vector<Eigen::Matrix4d> gltf_node_transforms(const GltfSkinnedMesh& skinned
     }
   std::vector<Eigen::Matrix4d> local(n), world(n);
   std::vector<bool> done(n, false);
-  for (int i = 0; i < n; ++i) local[i] = skinned.nodes[i].has_matrix ? skinned.nodes[i].matrix : trs(T[i], R[i], S[i]);
+  for (int i = 0; i < n; ++i)
+    local[i] = skinned.nodes[i].has_matrix ? skinned.nodes[i].matrix : trs(T[i], R[i], S[i]);
   // Parents first: resolve each node's chain iteratively (read_gltf_skin rejected cycles).
   for (int i = 0; i < n; ++i) {
     std::vector<int> chain;
@@ -432,7 +446,8 @@ PosedFrame pose_gltf_at(const GltfSkinnedMesh& skinned, int animation, double ti
   const Eigen::Index nv = skinned.rest_vertices.rows();
   f.vertices.resize(nv, 3);
   for (Eigen::Index v = 0; v < nv; ++v) {
-    const Eigen::Vector4d x(skinned.rest_vertices(v, 0), skinned.rest_vertices(v, 1), skinned.rest_vertices(v, 2), 1.0);
+    const Eigen::Vector4d x(skinned.rest_vertices(v, 0), skinned.rest_vertices(v, 1),
+                            skinned.rest_vertices(v, 2), 1.0);
     Eigen::Vector4d y = Eigen::Vector4d::Zero();
     for (int k = 0; k < 4; ++k) {
       const double w = skinned.weights4(v, k);
@@ -455,7 +470,8 @@ std::vector<PosedFrame> pose_gltf_animation(const GltfSkinnedMesh& skinned, cons
   return out;
 }
 
-WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions& options, const Reporter& reporter) {
+WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions& options,
+                          const Reporter& reporter) {
   WeldedSkin w;
   w.mesh = clean_mesh(skinned.rest_vertices, skinned.faces, options, reporter, skinned.source);
   // clean_mesh keeps surviving vertices in order and each keeps the position of the lowest-numbered vertex
@@ -465,7 +481,9 @@ WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions&
   Eigen::Index i = 0;
   for (Eigen::Index k = 0; k < V.rows(); ++k) {
     while (i < n && skinned.rest_vertices.row(i) != V.row(k)) ++i;
-    if (i == n) throw InvalidInput(skinned.source + ": the welded vertex " + std::to_string(k) + " has no source vertex");
+    if (i == n)
+      throw InvalidInput(skinned.source + ": the welded vertex " + std::to_string(k) +
+                         " has no source vertex");
     w.source_vertex.push_back(static_cast<int>(i++));
   }
   return w;
@@ -486,7 +504,8 @@ std::vector<std::string> write_posed_frames(const std::string& dir, const GltfSk
     if (f.vertices.rows() != skinned.rest_vertices.rows() || f.joint_positions.rows() != nj)
       throw InvalidInput("frame " + std::to_string(k) + " does not belong to " + skinned.source);
     Eigen::MatrixX3d V(welded.source_vertex.size(), 3);
-    for (size_t v = 0; v < welded.source_vertex.size(); ++v) V.row(v) = f.vertices.row(welded.source_vertex[v]);
+    for (size_t v = 0; v < welded.source_vertex.size(); ++v)
+      V.row(v) = f.vertices.row(welded.source_vertex[v]);
     char name[32];
     std::snprintf(name, sizeof name, "pose_%02zu.obj", k);
     const std::string path = (std::filesystem::path(dir) / name).string();
@@ -500,10 +519,12 @@ std::vector<std::string> write_posed_frames(const std::string& dir, const GltfSk
     nlohmann::json positions = nlohmann::json::array();
     for (const auto& f : frames)
       positions.push_back({f.joint_positions(j, 0), f.joint_positions(j, 1), f.joint_positions(j, 2)});
-    joints.push_back({{"name", skinned.joint_names[j]}, {"parent", skinned.joint_parent[j]}, {"positions", positions}});
+    joints.push_back(
+        {{"name", skinned.joint_names[j]}, {"parent", skinned.joint_parent[j]}, {"positions", positions}});
   }
-  const nlohmann::json truth = {{"format", "hskel-gltf-truth"}, {"version", 1},       {"source", skinned.source},
-                                {"animation", animation_name},  {"joints", joints}, {"poses", poses}};
+  const nlohmann::json truth = {
+      {"format", "hskel-gltf-truth"}, {"version", 1},     {"source", skinned.source},
+      {"animation", animation_name},  {"joints", joints}, {"poses", poses}};
   const std::string jpath = (std::filesystem::path(dir) / "skeleton_truth.json").string();
   std::ofstream out(jpath);
   out << truth.dump(1) << "\n";

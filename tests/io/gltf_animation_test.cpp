@@ -46,49 +46,65 @@ void append(std::vector<unsigned char>* buf, std::initializer_list<T> values) {
 // "Step" (STEP), "Cubic" (CUBICSPLINE with zero tangents). Without `with_skin` the mesh node has no skin.
 std::string write_tiny_gltf(const TempDir& dir, bool with_skin = true) {
   std::vector<unsigned char> b;
-  append<float>(&b, {0, 0, 0, 2, 0, 0, 2, 1, 0});                                // 0: positions, 36
-  append<uint8_t>(&b, {0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                     // 36: joints, 12
-  append<float>(&b, {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                       // 48: weights, 48
-  append<float>(&b, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,             // 96: IBMs, 128
+  append<float>(&b, {0, 0, 0, 2, 0, 0, 2, 1, 0});                      // 0: positions, 36
+  append<uint8_t>(&b, {0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});           // 36: joints, 12
+  append<float>(&b, {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});             // 48: weights, 48
+  append<float>(&b, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,  // 96: IBMs, 128
                      1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1});
-  append<float>(&b, {0, 2});                                                     // 224: times, 8
+  append<float>(&b, {0, 2});  // 224: times, 8
   const float h = static_cast<float>(std::sqrt(0.5));
-  append<float>(&b, {0, 0, 0, 1, 0, 0, h, h});                                   // 232: rotations, 32
-  append<float>(&b, {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, h, h, 0, 0, 0, 0});  // 264: cubic, 96
-  std::ofstream(dir.file("tiny.bin"), std::ios::binary).write(reinterpret_cast<const char*>(b.data()), b.size());
+  append<float>(&b, {0, 0, 0, 1, 0, 0, h, h});  // 232: rotations, 32
+  append<float>(&b,
+                {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, h, h, 0, 0, 0, 0});  // 264: cubic, 96
+  std::ofstream(dir.file("tiny.bin"), std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), b.size());
 
   using nlohmann::json;
-  auto view = [](int offset, int length) { return json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}}; };
+  auto view = [](int offset, int length) {
+    return json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
+  };
   json g;
   g["asset"] = {{"version", "2.0"}};
   g["buffers"] = json::array({{{"uri", "tiny.bin"}, {"byteLength", b.size()}}});
-  g["bufferViews"] = json::array({view(0, 36), view(36, 12), view(48, 48), view(96, 128), view(224, 8), view(232, 32),
-                                  view(264, 96)});
+  g["bufferViews"] = json::array(
+      {view(0, 36), view(36, 12), view(48, 48), view(96, 128), view(224, 8), view(232, 32), view(264, 96)});
   g["accessors"] = json::array({
-      {{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {2, 1, 0}}},
+      {{"bufferView", 0},
+       {"componentType", 5126},
+       {"count", 3},
+       {"type", "VEC3"},
+       {"min", {0, 0, 0}},
+       {"max", {2, 1, 0}}},
       {{"bufferView", 1}, {"componentType", 5121}, {"count", 3}, {"type", "VEC4"}},
       {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}},
       {{"bufferView", 3}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}},
-      {{"bufferView", 4}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {2}}},
+      {{"bufferView", 4},
+       {"componentType", 5126},
+       {"count", 2},
+       {"type", "SCALAR"},
+       {"min", {0}},
+       {"max", {2}}},
       {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "VEC4"}},
       {{"bufferView", 6}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}},
   });
   g["meshes"] = json::array(
-      {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}}})}}});
+      {{{"primitives",
+         json::array({{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}}})}}});
   json mesh_node = {{"name", "body"}, {"mesh", 0}, {"translation", {5, 5, 5}}};
   if (with_skin) mesh_node["skin"] = 0;
-  g["nodes"] = json::array({{{"name", "root"}, {"children", {1}}},
-                            {{"name", "child"}, {"translation", {1, 0, 0}}},
-                            mesh_node});
+  g["nodes"] = json::array(
+      {{{"name", "root"}, {"children", {1}}}, {{"name", "child"}, {"translation", {1, 0, 0}}}, mesh_node});
   g["skins"] = json::array({{{"joints", {0, 1}}, {"inverseBindMatrices", 3}}});
   g["scenes"] = json::array({{{"nodes", {0, 2}}}});
   g["scene"] = 0;
   auto anim = [](const std::string& name, const std::string& interp, int output) {
-    return json{{"name", name},
-                {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}})},
-                {"samplers", json::array({{{"input", 4}, {"output", output}, {"interpolation", interp}}})}};
+    return json{
+        {"name", name},
+        {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}})},
+        {"samplers", json::array({{{"input", 4}, {"output", output}, {"interpolation", interp}}})}};
   };
-  g["animations"] = json::array({anim("Linear", "LINEAR", 5), anim("Step", "STEP", 5), anim("Cubic", "CUBICSPLINE", 6)});
+  g["animations"] =
+      json::array({anim("Linear", "LINEAR", 5), anim("Step", "STEP", 5), anim("Cubic", "CUBICSPLINE", 6)});
   const std::string path = dir.file(with_skin ? "tiny.gltf" : "noskin.gltf");
   std::ofstream(path) << g.dump(1);
   return path;
@@ -123,7 +139,8 @@ TEST(GltfAnimation, TinyLinearSlerpIsAnalytic) {
   TempDir dir("hskel-gltf-tiny");
   const GltfSkinnedMesh s = read_gltf_skin(write_tiny_gltf(dir));
   const int a = find_gltf_animation(s, "Linear");
-  for (const auto& [t, deg] : std::vector<std::pair<double, double>>{{0.0, 0.0}, {1.0, 45.0}, {2.0, 90.0}, {0.5, 22.5}}) {
+  for (const auto& [t, deg] :
+       std::vector<std::pair<double, double>>{{0.0, 0.0}, {1.0, 45.0}, {2.0, 90.0}, {0.5, 22.5}}) {
     const PosedFrame f = pose_gltf_at(s, a, t);
     EXPECT_LT((f.vertices - expected_tiny(deg)).cwiseAbs().maxCoeff(), 1e-6) << "t = " << t;
     EXPECT_LT((f.joint_positions.row(1) - Eigen::RowVector3d(1, 0, 0)).norm(), 1e-12);
@@ -248,7 +265,8 @@ TEST(GltfAnimation, FoxRunEightFramesWritten) {
     ASSERT_EQ(m.num_vertices(), welded.mesh.num_vertices()) << files[k];
     EXPECT_EQ(m.F(), welded.mesh.F());
     Eigen::MatrixX3d expected(welded.source_vertex.size(), 3);
-    for (size_t v = 0; v < welded.source_vertex.size(); ++v) expected.row(v) = frames[k].vertices.row(welded.source_vertex[v]);
+    for (size_t v = 0; v < welded.source_vertex.size(); ++v)
+      expected.row(v) = frames[k].vertices.row(welded.source_vertex[v]);
     EXPECT_LT((m.V() - expected).cwiseAbs().maxCoeff(), 1e-9 * diag);
   }
   std::ifstream in(dir.file("skeleton_truth.json"));
