@@ -33,7 +33,7 @@ struct ExtractOptions {
   ReebGraphOptions reeb;                  // num_levels = 200 by default
   // Extremity matching (different triangulations): largest accepted relative mismatch of the geodesic
   // distance to the source and of the distance descriptor.
-  double max_extremity_mismatch = 0.35;
+  double max_extremity_mismatch = 0.5;
   // Isocurve correspondence: search +-curvature_window uniform levels for the best ∫K dl match.
   int curvature_window = 2;
   // Joint detection along each branch, parameterised by arc length s (the path of isocurve centres on the
