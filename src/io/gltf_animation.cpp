@@ -16,6 +16,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/io/write_mesh.h"
+#include "gltf_accessors.h"
 #include "mesh_readers.h"
 
 namespace hskel {
@@ -23,97 +24,9 @@ namespace {
 
 using io_detail::fail;
 
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
-  return true;
-}
-
-struct AccessorView {
-  const unsigned char* data = nullptr;
-  size_t count = 0;
-  size_t stride = 0;
-  int component_type = 0;
-  int components = 0;
-  bool normalized = false;
-};
-
-AccessorView view_accessor(const tinygltf::Model& model, int index, const std::string& what) {
-  if (index < 0 || index >= static_cast<int>(model.accessors.size()))
-    fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
-  const tinygltf::Accessor& a = model.accessors[index];
-  const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
-  if (a.sparse.isSparse) fail(name + " is sparse; sparse accessors are not supported");
-  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size()))
-    fail(name + " has no valid bufferView (compressed data is not supported)");
-  const tinygltf::BufferView& bv = model.bufferViews[a.bufferView];
-  if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model.buffers.size()))
-    fail(name + ": its bufferView refers to a buffer that does not exist");
-  const tinygltf::Buffer& buffer = model.buffers[bv.buffer];
-  AccessorView v;
-  v.count = a.count;
-  v.component_type = a.componentType;
-  v.components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
-  v.normalized = a.normalized;
-  const int component_size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-  if (v.components <= 0 || component_size <= 0) fail(name + " has an invalid type or component type");
-  const int stride = a.ByteStride(bv);
-  if (stride <= 0) fail(name + " has an invalid byteStride");
-  v.stride = static_cast<size_t>(stride);
-  const size_t element = static_cast<size_t>(component_size) * static_cast<size_t>(v.components);
-  const long double end = static_cast<long double>(a.byteOffset) +
-                          (v.count == 0 ? 0.0L : static_cast<long double>(v.count - 1) * v.stride + element);
-  if (bv.byteOffset + bv.byteLength > buffer.data.size() || end > static_cast<long double>(bv.byteLength))
-    fail(name + " reaches past the end of its buffer (truncated or corrupt file)");
-  v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
-  return v;
-}
-
-double read_component(const AccessorView& v, size_t element, int component) {
-  const unsigned char* p = v.data + element * v.stride;
-  switch (v.component_type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-      float f;
-      std::memcpy(&f, p + 4 * component, 4);
-      return f;
-    }
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
-      double d;
-      std::memcpy(&d, p + 8 * component, 8);
-      return d;
-    }
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      int8_t x;
-      std::memcpy(&x, p + component, 1);
-      return v.normalized ? std::max(x / 127.0, -1.0) : x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-      uint8_t x;
-      std::memcpy(&x, p + component, 1);
-      return v.normalized ? x / 255.0 : x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t x;
-      std::memcpy(&x, p + 2 * component, 2);
-      return v.normalized ? std::max(x / 32767.0, -1.0) : x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t x;
-      std::memcpy(&x, p + 2 * component, 2);
-      return v.normalized ? x / 65535.0 : x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_INT: {
-      int32_t x;
-      std::memcpy(&x, p + 4 * component, 4);
-      return x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      uint32_t x;
-      std::memcpy(&x, p + 4 * component, 4);
-      return x;
-    }
-  }
-  return 0.0;
-}
+using io_detail::AccessorView;
+using io_detail::read_component;
+using io_detail::view_accessor;
 
 // All elements of an accessor as a count x components matrix.
 Eigen::MatrixXd read_all(const tinygltf::Model& model, int index, int components, const std::string& what) {
@@ -216,7 +129,7 @@ GltfSkinnedMesh read_gltf_skin(const std::string& path) {
                    [](unsigned char c) { return std::tolower(c); });
     if (!std::filesystem::exists(path)) fail("file not found");
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
+    loader.SetImageLoader(io_detail::gltf_skip_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const bool ok = lower == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)

@@ -10,25 +10,16 @@
 #include <cstring>
 #include <string>
 
+#include "gltf_accessors.h"
 #include "mesh_readers.h"
 
 namespace hskel::io_detail {
-namespace {
 
 // Image data is not needed: skipping the decoder makes loading faster and keeps texture bugs out.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
+bool gltf_skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                     void*) {
   return true;
 }
-
-struct AccessorView {
-  const unsigned char* data = nullptr;
-  size_t count = 0;
-  size_t stride = 0;
-  int component_type = 0;
-  int components = 0;
-  bool normalized = false;
-};
 
 AccessorView view_accessor(const tinygltf::Model& model, int index, const std::string& what) {
   if (index < 0 || index >= static_cast<int>(model.accessors.size()))
@@ -109,6 +100,8 @@ double read_component(const AccessorView& v, size_t element, int component) {
   }
   return 0.0;
 }
+
+namespace {
 
 Eigen::Matrix4d local_transform(const tinygltf::Node& node) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -227,7 +220,7 @@ bool tinygltf_is_usable(std::string* shadowing_library) {
     return true;
   const std::string library = info.dli_fname;
   Dl_info self{};
-  const bool same_object = dladdr(reinterpret_cast<void*>(&skip_image), &self) != 0 && self.dli_fname &&
+  const bool same_object = dladdr(reinterpret_cast<void*>(&gltf_skip_image), &self) != 0 && self.dli_fname &&
                            library == self.dli_fname;  // tinygltf compiled into this program
   if (library.find("tinygltf") != std::string::npos || same_object) return true;
   if (shadowing_library) *shadowing_library = library;
@@ -236,7 +229,7 @@ bool tinygltf_is_usable(std::string* shadowing_library) {
 
 RawMesh read_gltf(const std::string& path, bool binary) {
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  loader.SetImageLoader(gltf_skip_image, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
