@@ -25,6 +25,7 @@
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/synth/synthetic_figure.h"
 #ifdef HSKEL_HAVE_CGAL
+#include "hskel/peer/mcf_skeleton.h"
 #include "hskel/remesh/isotropic_remesh.h"
 #endif
 
@@ -265,6 +266,12 @@ int main(int argc, char** argv) {
   remesh->add_option("--relative-edge-length", r_opts.relative_edge_length, "Target edge length / bbox diagonal")
       ->capture_default_str();
   remesh->add_option("--iterations", r_opts.iterations, "Remeshing iterations")->capture_default_str();
+  auto* mcf = app.add_subcommand("mcf-skeleton",
+                                 "The CGAL mean-curvature-flow skeleton of one mesh (the static-mesh peer), as a "
+                                 "skeleton.json that `eval` scores");
+  std::string m_in, m_out;
+  mcf->add_option("MESH", m_in, "Input mesh (closed)")->required();
+  mcf->add_option("-o,--output", m_out, "Output directory")->required();
 #endif
 
   CLI11_PARSE(app, argc, argv);
@@ -398,7 +405,36 @@ int main(int argc, char** argv) {
       std::printf("  ground truth -> %s/skeleton_truth.json\n", g_out.c_str());
     }
 #ifdef HSKEL_HAVE_CGAL
-    else if (remesh->parsed()) {
+    else if (mcf->parsed()) {
+      const hskel::Mesh mesh = hskel::read_mesh(m_in, {}, reporter);
+      const auto t0 = std::chrono::steady_clock::now();
+      const hskel::Skeleton sk = hskel::mcf_skeleton(mesh);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // A breadth-first spanning tree gives every node a parent, so the graph reads as a skeleton.json.
+      std::vector<std::vector<int>> adj(sk.joints.rows());
+      for (const auto& [a, b] : sk.bones) adj[a].push_back(b), adj[b].push_back(a);
+      std::vector<int> parent(sk.joints.rows(), -2);
+      for (int r = 0; r < sk.joints.rows(); ++r) {
+        if (parent[r] != -2) continue;
+        parent[r] = -1;
+        std::vector<int> queue{r};
+        for (size_t q = 0; q < queue.size(); ++q)
+          for (int u : adj[queue[q]])
+            if (parent[u] == -2) parent[u] = queue[q], queue.push_back(u);
+      }
+      nlohmann::json j{{"format", "hskel-skeleton"}, {"version", 1}, {"poses", {m_in}}, {"peer", "cgal-mcf"},
+                       {"timings", {{"total", sec}}}};
+      j["joints"] = nlohmann::json::array();
+      for (int i = 0; i < sk.joints.rows(); ++i)
+        j["joints"].push_back({{"name", "node_" + std::to_string(i)},
+                               {"parent", parent[i]},
+                               {"positions", {{sk.joints(i, 0), sk.joints(i, 1), sk.joints(i, 2)}}}});
+      std::filesystem::create_directories(m_out);
+      const std::string path = (std::filesystem::path(m_out) / "skeleton.json").string();
+      std::ofstream(path) << j.dump(1) << "\n";
+      std::printf("%s: CGAL mean-curvature-flow skeleton, %ld nodes, %zu edges in %.3f s -> %s\n", m_in.c_str(),
+                  static_cast<long>(sk.joints.rows()), sk.bones.size(), sec, path.c_str());
+    } else if (remesh->parsed()) {
       const hskel::Mesh mesh = hskel::read_mesh(r_in, {}, reporter);
       const auto t0 = std::chrono::steady_clock::now();
       const hskel::Mesh out = hskel::isotropic_remesh(mesh, r_opts, reporter);
