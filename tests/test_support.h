@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "hskel/mesh/mesh.h"
@@ -21,6 +22,19 @@ std::string shared_data(const std::string& relative);
 
 // A fresh empty temporary directory, removed by the caller's responsibility (tests write only there).
 std::string temp_directory(const std::string& prefix);
+
+// A temporary directory removed at the end of the test.
+struct TempDir {
+  std::string path;
+  explicit TempDir(const std::string& prefix) : path(temp_directory(prefix)) {}
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (std::filesystem::path(path) / name).string(); }
+};
 
 }  // namespace hskel::test
 

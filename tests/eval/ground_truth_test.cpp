@@ -12,7 +12,8 @@ namespace hskel {
 namespace {
 
 TEST(GroundTruth, TgfAndTmatRoundTripByHand) {
-  const std::string dir = test::temp_directory("gt");
+  const test::TempDir tmp("gt");
+  const std::string dir = tmp.path;
   {
     std::ofstream(dir + "/a.tgf") << "1 0 0 0\n2 1 0 0\n3 1 1 0\n#\n1 2\n2 3\n#\n";
     // Bone 0: identity; bone 1: translation by (0, 0, 2) in the row-vector convention.
@@ -30,7 +31,8 @@ TEST(GroundTruth, TgfAndTmatRoundTripByHand) {
 }
 
 TEST(GroundTruth, BrokenFilesThrowIoError) {
-  const std::string dir = test::temp_directory("gtbad");
+  const test::TempDir tmp("gtbad");
+  const std::string dir = tmp.path;
   std::ofstream(dir + "/e.tgf") << "";
   std::ofstream(dir + "/b.tgf") << "1 0 0\n#\n";
   std::ofstream(dir + "/c.Tmat") << "1 0 0\n0 1\n";

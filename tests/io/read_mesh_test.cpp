@@ -28,16 +28,7 @@
 namespace hskel {
 namespace {
 
-// A temporary directory removed at the end of the test.
-struct TempDir {
-  std::string path;
-  explicit TempDir(const std::string& prefix) : path(test::temp_directory(prefix)) {}
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (std::filesystem::path(path) / name).string(); }
-};
+using test::TempDir;
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);

@@ -19,15 +19,7 @@
 namespace hskel {
 namespace {
 
-struct TempDir {
-  std::string path;
-  explicit TempDir(const std::string& prefix) : path(test::temp_directory(prefix)) {}
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (std::filesystem::path(path) / name).string(); }
-};
+using test::TempDir;
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
