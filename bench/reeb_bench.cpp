@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hskel/geometry/curvature.h"
+#include "hskel/mesh/icosphere.h"
 #include "hskel/mesh/mesh.h"
 #include "hskel/reeb/critical_points.h"
 #include "hskel/reeb/level_sets.h"
@@ -17,44 +18,8 @@
 
 namespace {
 
-hskel::Mesh bench_icosphere(int subdivisions) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (auto& p : v) p.normalize();
-  for (int s = 0; s < subdivisions; ++s) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      const auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> nf;
-    for (const auto& tri : f) {
-      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
-      nf.push_back({tri[0], a, c});
-      nf.push_back({tri[1], b, a});
-      nf.push_back({tri[2], c, b});
-      nf.push_back({a, b, c});
-    }
-    f = std::move(nf);
-  }
-  Eigen::MatrixX3d V(v.size(), 3);
-  for (size_t i = 0; i < v.size(); ++i) V.row(i) = v[i].transpose();
-  Eigen::MatrixX3i F(f.size(), 3);
-  for (size_t i = 0; i < f.size(); ++i) F.row(i) = f[i].transpose();
-  return hskel::Mesh(V, F);
-}
-
 struct ReebBenchData {
-  hskel::Mesh mesh = bench_icosphere(5);  // 20480 faces
+  hskel::Mesh mesh = hskel::icosphere(5);  // 20480 faces
   Eigen::VectorXd f, H, K;
   ReebBenchData() {
     f = (mesh.V().col(2).array() + 1.0) / 2.0;

@@ -41,6 +41,10 @@ bool parse_int64(std::string_view token, int64_t* out);
 // Splits a line at blanks (space, tab, CR, VT, FF), appending the tokens to `out` (cleared first).
 void split_blanks(std::string_view line, std::vector<std::string_view>* out);
 
+// Appends tokens[1..3] as a vertex position (OBJ `v`, STL `vertex` lines); IoError naming the line when there
+// are fewer than three coordinates or one does not parse.
+void append_position(const std::vector<std::string_view>& tokens, int line, std::vector<double>* positions);
+
 // Iterates the lines of a text buffer (without their "\n" / "\r\n"), counting line numbers from 1.
 class LineReader {
  public:

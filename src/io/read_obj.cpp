@@ -43,15 +43,7 @@ RawMesh read_obj(std::string_view bytes) {
     if (tokens.empty()) continue;
     const std::string_view key = tokens[0];
     if (key == "v") {
-      if (tokens.size() < 4)
-        fail(at_line(lines.line_number()) + "vertex with fewer than 3 coordinates (truncated file?)");
-      for (int k = 1; k <= 3; ++k) {
-        double x;
-        if (!parse_double(tokens[k], &x))
-          fail(at_line(lines.line_number()) + "cannot parse vertex coordinate '" +
-               printable(std::string(tokens[k])) + "'");
-        out.positions.push_back(x);
-      }
+      append_position(tokens, lines.line_number(), &out.positions);
     } else if (key == "f" || key == "fo") {
       if (tokens.size() < 4)
         fail(at_line(lines.line_number()) + "face with fewer than 3 vertices (truncated file?)");

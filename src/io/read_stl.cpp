@@ -83,15 +83,7 @@ RawMesh read_ascii(std::string_view bytes) {
         break;
       case State::loop:
         if (key == "vertex") {
-          if (tokens.size() < 4)
-            fail(at_line(lines.line_number()) + "vertex with fewer than 3 coordinates (truncated file?)");
-          for (int k = 1; k <= 3; ++k) {
-            double x;
-            if (!parse_double(tokens[k], &x))
-              fail(at_line(lines.line_number()) + "cannot parse vertex coordinate '" +
-                   printable(std::string(tokens[k])) + "'");
-            out.positions.push_back(x);
-          }
+          append_position(tokens, lines.line_number(), &out.positions);
         } else if (key == "endloop") {
           const int n = out.num_vertices() - loop_start;
           if (n < 3) fail(at_line(lines.line_number()) + "facet with fewer than 3 vertices");

@@ -105,4 +105,15 @@ void append_fan(const int* polygon, int n, std::vector<int>* triangles) {
   }
 }
 
+void append_position(const std::vector<std::string_view>& tokens, int line, std::vector<double>* positions) {
+  const std::string at = "line " + std::to_string(line) + ": ";
+  if (tokens.size() < 4) fail(at + "vertex with fewer than 3 coordinates (truncated file?)");
+  for (int k = 1; k <= 3; ++k) {
+    double x;
+    if (!parse_double(tokens[k], &x))
+      fail(at + "cannot parse vertex coordinate '" + printable(std::string(tokens[k])) + "'");
+    positions->push_back(x);
+  }
+}
+
 }  // namespace hskel::io_detail

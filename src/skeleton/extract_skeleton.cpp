@@ -185,7 +185,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // Operators and factorisations, once per pose.
   auto t0 = Clock::now();
   std::vector<PoseGeometry> geo(N);
-  parallel_for(N, options.threads, [&](int k) { geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic); });
+  std::vector<bool> shares_connectivity(N, false);
+  for (int k = 0; k < N; ++k) shares_connectivity[k] = k != R && same_connectivity(ref_mesh, *poses[k]);
+  parallel_for(N, options.threads, [&](int k) {
+    geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic, !shares_connectivity[k]);
+  });
   reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
   if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
@@ -241,7 +245,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
     for (int c : m.vertex_component()) pr.excluded_vertices += c != m.vertex_component()[pr.source_vertex];
-    if (k == R || same_connectivity(ref_mesh, m)) {
+    if (k == R || shares_connectivity[k]) {
       for (const auto& e : res.constraints) pr.extremity_vertices.push_back(e.vertex);
     } else {
       const ExtremityMatch em = match_extremities(geo[R], source_vertex, res.constraints, geo[k], pr.source_vertex,
