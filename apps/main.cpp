@@ -14,6 +14,8 @@
 
 #include "hskel/core/error.h"
 #include "hskel/eval/ground_truth.h"
+#include "hskel/eval/run_benchmark.h"
+#include "hskel/eval/shared_datasets.h"
 #include "hskel/eval/skeleton_metrics.h"
 #include "hskel/harmonic/harmonic_field.h"
 #include "hskel/io/gltf_animation.h"
@@ -256,6 +258,22 @@ int main(int argc, char** argv) {
   pose_gltf->add_option("--frames", g_frames, "Evenly spaced frames over the animation")->capture_default_str();
   pose_gltf->add_option("-o,--output", g_out, "Output directory (pose_NN.obj, skeleton_truth.json)")->required();
 
+  // benchmark
+  auto* bench = app.add_subcommand("benchmark",
+                                   "The one-run benchmark: remesh every pose of every shared set, extract, score "
+                                   "against ground truth and the peer; one markdown table and one JSON file");
+  std::string b_data = "../shared/data", b_out = "benchmark-out";
+  std::vector<std::string> b_sets;
+  hskel::BenchmarkOptions b_opts;
+  bench->add_option("--data", b_data, "The shared data folder")->capture_default_str();
+  bench->add_option("--sets", b_sets, "Data sets to run (default: every shared set, then 'synthetic')")
+      ->delimiter(',');
+  bench->add_option("-o,--output", b_out, "Output directory (benchmark.md, benchmark.json)")->capture_default_str();
+  bench->add_option("--seed", b_opts.seed, "Seed of the per-pose remeshing edge lengths")->capture_default_str();
+  bench->add_option("--edge-jitter", b_opts.edge_jitter, "Relative spread of the per-pose edge lengths")
+      ->capture_default_str();
+  bench->add_option("--tolerance", b_opts.tolerance, "Matching tolerance / bbox diagonal")->capture_default_str();
+
 #ifdef HSKEL_HAVE_CGAL
   auto* remesh = app.add_subcommand("remesh", "Isotropic remeshing (CGAL) to give a pose its own triangulation");
   std::string r_in, r_out;
@@ -394,6 +412,37 @@ int main(int argc, char** argv) {
       write_harmonic((std::filesystem::path(e_out) / "pose_00.harmonic.ply").string(), pose0.mesh, r);
       return run_extract(files, meshes, pose0.source_vertex, {}, (std::filesystem::path(e_out) / "skeleton").string(),
                          0.0, reporter);
+    } else if (bench->parsed()) {
+      if (b_sets.empty()) {
+        b_sets = hskel::shared_dataset_names();
+        b_sets.push_back("synthetic");
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto sets = hskel::load_shared_datasets(b_data, b_sets, reporter);
+      hskel::BenchmarkHooks hooks;
+#ifdef HSKEL_HAVE_CGAL
+      hooks.remesh = [](const hskel::Mesh& m, double edge) {
+        hskel::IsotropicRemeshOptions o;
+        o.target_edge_length = edge;
+        return hskel::isotropic_remesh(m, o);
+      };
+      hooks.peer = [](const hskel::Mesh& m) { return hskel::mcf_skeleton(m); };
+      hooks.peer_name = "CGAL MCF";
+#else
+      spdlog::warn("built without CGAL: no remeshed runs, no invariance and no peer (rebuild with CGAL)");
+#endif
+      const auto rows = hskel::run_benchmark(sets, hooks, b_opts, reporter);
+      const std::string md = hskel::benchmark_markdown(rows);
+      std::filesystem::create_directories(b_out);
+      const auto md_path = std::filesystem::path(b_out) / "benchmark.md";
+      const auto json_path = std::filesystem::path(b_out) / "benchmark.json";
+      std::ofstream(md_path) << md;
+      std::ofstream(json_path) << hskel::benchmark_json(rows, b_opts);
+      if (!std::ofstream(json_path, std::ios::app)) throw hskel::IoError(json_path.string() + ": cannot write");
+      std::printf("%s\n", md.c_str());
+      std::printf("benchmark of %zu data sets in %.1f s -> %s, %s\n", rows.size(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  md_path.string().c_str(), json_path.string().c_str());
     } else if (pose_gltf->parsed()) {
       const hskel::GltfSkinnedMesh skinned = hskel::read_gltf_skin(g_in);
       const auto frames = hskel::pose_gltf_animation(skinned, g_anim, g_frames);

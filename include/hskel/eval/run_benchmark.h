@@ -1,0 +1,102 @@
+// The one-run benchmark protocol (issue 4 item 3): for each data set, every pose is remeshed to its own
+// triangulation (edge length jittered per pose from a fixed seed), the skeleton is extracted from the remeshed
+// poses and from the poses as given, and both are scored:
+//   - per-stage seconds (the paper's Table 1 columns: map source, harmonic, Reeb graph, joints, optimise),
+//     peak resident memory of the extraction, joint count, bone-length spread across poses;
+//   - against ground truth where the set has one: CD-J2J, CD-J2B, CD-B2B (fractions of each pose's bounding-box
+//     diagonal, averaged over poses) and Hungarian precision / recall within `tolerance` x diagonal;
+//   - triangulation invariance: CD-J2J between the joints from the given poses and from the remeshed poses;
+//   - the ratio of our total to the paper's Table 1 figure where the paper has one;
+//   - a peer (the static-mesh skeleton a user would reach for, e.g. CGAL's mean-curvature-flow skeleton) on the
+//     reference pose as given, scored by the same metrics and timed.
+// Remeshing and the peer are injected (BenchmarkHooks) so that this library stays free of the GPL CGAL target;
+// without them those columns are left empty (NaN) and the report says so.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hskel/core/reporter.h"
+#include "hskel/eval/skeleton_metrics.h"
+#include "hskel/mesh/mesh.h"
+#include "hskel/skeleton/extract_skeleton.h"
+
+namespace hskel {
+
+// One multi-pose set. Pose 0 is the reference.
+struct BenchmarkDataset {
+  std::string name;
+  std::vector<std::string> files;  // where the poses come from (reported only)
+  std::vector<Mesh> poses;         // >= 2
+  int source_vertex = -1;          // on poses[0]; -1 = chosen automatically (choose_source)
+  std::string source_note;         // how the source was picked, e.g. "nose: vertex of largest z"
+  std::vector<Skeleton> truth;     // empty, or one ground-truth skeleton per pose (same joints in every pose)
+  double paper_seconds = 0.0;      // the paper's Table 1 total for this setting; 0 when it has none
+  int remesh_faces = 0;            // target triangles per remeshed pose; 0 = the reference's face count
+};
+
+struct BenchmarkHooks {
+  // Remeshes a pose to about the given edge length (mesh units). Empty: no remeshed run.
+  std::function<Mesh(const Mesh&, double target_edge_length)> remesh;
+  // The peer's skeleton of one mesh. Empty: no peer row.
+  std::function<Skeleton(const Mesh&)> peer;
+  std::string peer_name = "peer";
+};
+
+struct BenchmarkOptions {
+  unsigned seed = 1;           // fixes the per-pose edge-length jitter
+  double edge_jitter = 0.1;    // each pose's edge length is the target x (1 + edge_jitter x u), u in [-1, 1]
+  double tolerance = 0.05;     // precision / recall matching tolerance, fraction of the diagonal
+  ExtractOptions extract;      // passed to every extraction
+  bool is_valid(std::string* why) const;
+};
+
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
+// One skeleton extraction (or one peer run) and its scores.
+struct BenchmarkRun {
+  bool ran = false;            // false: not attempted (no hook) or failed (then `error` says why)
+  std::string error;
+  int poses = 0;
+  double faces = 0.0;          // mean triangles per pose
+  int joints = 0;
+  ExtractTimings timings;      // the peer fills only `total`
+  double peak_mb = kNotMeasured;
+  double length_spread = kNotMeasured;
+  bool scored = false;         // true when the set has ground truth
+  SkeletonScore score;
+};
+
+struct BenchmarkRow {
+  std::string name;
+  std::string source_note;
+  int truth_joints = 0;        // 0 without ground truth
+  double paper_seconds = 0.0;
+  double remesh_seconds = kNotMeasured;  // remeshing all poses (not part of the extraction times)
+  BenchmarkRun given;          // the poses as given
+  BenchmarkRun remeshed;       // every pose remeshed to its own triangulation: the headline run
+  BenchmarkRun peer;           // the peer on the reference pose as given
+  std::string peer_name;
+  // Mean over poses of CD-J2J(given joints, remeshed joints) / diagonal; NaN when either run is missing.
+  double invariance_cd_j2j = kNotMeasured;
+  // LBS reconstruction RMSE of the posed meshes from the extracted rig: needs skinning weights, which the
+  // pipeline does not compute yet, so it stays NaN and the report says so.
+  double lbs_rmse = kNotMeasured;
+};
+
+// Runs the protocol on every data set, in order. A set whose extraction throws keeps its row with the error
+// message (the run goes on with the next set). Progress: stage "benchmark", one step per set. Throws
+// InvalidInput for invalid options or a data set with fewer than two poses or a truth of the wrong size.
+std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& datasets, const BenchmarkHooks& hooks,
+                                        const BenchmarkOptions& options = {},
+                                        const Reporter& reporter = silent_reporter());
+
+// The rows as one markdown table (a row for hskel and one for the peer per set) followed by notes on the columns.
+std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows);
+
+// The rows as JSON text: {"format":"hskel-benchmark","version":1,"rows":[...]} (NaN written as null).
+std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const BenchmarkOptions& options);
+
+}  // namespace hskel

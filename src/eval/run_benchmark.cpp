@@ -1,0 +1,319 @@
+#include "hskel/eval/run_benchmark.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "hskel/core/error.h"
+#include "hskel/core/peak_memory.h"
+#include "hskel/skeleton/map_source.h"
+#include "hskel/skeleton/pose_geometry.h"
+
+namespace hskel {
+
+bool BenchmarkOptions::is_valid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(edge_jitter >= 0.0 && edge_jitter < 1.0)) return fail("edge_jitter must be in [0, 1)");
+  if (!(tolerance > 0.0)) return fail("tolerance must be positive");
+  return extract.is_valid(why);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+int nearest_vertex(const Mesh& mesh, const Eigen::Vector3d& p) {
+  int best = 0;
+  (mesh.V().rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return best;
+}
+
+std::vector<int> joint_parents(const ExtractResult& r) {
+  std::vector<int> parent;
+  for (const auto& j : r.joints) parent.push_back(j.parent);
+  return parent;
+}
+
+// Extracts and scores one set of poses. `source` < 0: automatic.
+BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::vector<Skeleton>& truth,
+                         const BenchmarkOptions& options, const Reporter& reporter, ExtractResult* result) {
+  BenchmarkRun run;
+  run.poses = static_cast<int>(poses.size());
+  for (const auto& m : poses) run.faces += m.num_faces();
+  run.faces /= static_cast<double>(poses.size());
+  try {
+    std::vector<const Mesh*> ptr;
+    for (const auto& m : poses) ptr.push_back(&m);
+    const bool reset = reset_peak_memory();
+    const Mesh& ref = poses[options.extract.reference];
+    if (source < 0) source = choose_source(pose_geometry(ref), options.extract.map_source).vertex;
+    *result = extract_skeleton(ptr, source, options.extract, reporter);
+    if (reset) run.peak_mb = peak_memory_mb();
+    run.ran = true;
+    run.joints = static_cast<int>(result->joints.size());
+    run.timings = result->timings;
+    run.length_spread = result->bone_length_spread;
+    if (!truth.empty()) {
+      const auto parent = joint_parents(*result);
+      std::vector<Skeleton> pred;
+      std::vector<double> diag;
+      for (size_t k = 0; k < poses.size(); ++k) {
+        pred.push_back(skeleton_from_parents(result->positions[k], parent));
+        diag.push_back(poses[k].bbox_diagonal());
+      }
+      run.score = score_skeletons(pred, truth, diag, options.tolerance);
+      run.scored = true;
+    }
+  } catch (const Error& e) {
+    run.error = e.what();
+  }
+  return run;
+}
+
+// Uniform in [-1, 1] from the generator's raw output (std::uniform_real_distribution is not specified
+// bit-for-bit across standard libraries; this is, so the seed fixes the triangulations everywhere).
+double unit_jitter(std::mt19937& rng) { return 2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0; }
+
+}  // namespace
+
+std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& datasets, const BenchmarkHooks& hooks,
+                                        const BenchmarkOptions& options, const Reporter& reporter) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InvalidInput("benchmark options: " + why);
+  for (const auto& d : datasets) {
+    if (d.poses.size() < 2) throw InvalidInput("benchmark data set '" + d.name + "' needs at least 2 poses");
+    if (!d.truth.empty() && d.truth.size() != d.poses.size())
+      throw InvalidInput("benchmark data set '" + d.name + "': " + std::to_string(d.truth.size()) +
+                         " ground-truth skeletons for " + std::to_string(d.poses.size()) + " poses");
+    if (options.extract.reference >= static_cast<int>(d.poses.size()))
+      throw InvalidInput("benchmark data set '" + d.name + "' has no pose " +
+                         std::to_string(options.extract.reference) + " (the reference)");
+    if (d.source_vertex >= d.poses[options.extract.reference].num_vertices())
+      throw InvalidInput("benchmark data set '" + d.name + "': source vertex " + std::to_string(d.source_vertex) +
+                         " is out of range");
+  }
+  std::vector<BenchmarkRow> rows;
+  for (size_t s = 0; s < datasets.size(); ++s) {
+    const BenchmarkDataset& d = datasets[s];
+    reporter.progress("benchmark", static_cast<double>(s) / static_cast<double>(datasets.size()));
+    BenchmarkRow row;
+    row.name = d.name;
+    row.source_note = d.source_note;
+    row.paper_seconds = d.paper_seconds;
+    row.truth_joints = d.truth.empty() ? 0 : static_cast<int>(d.truth[0].joints.rows());
+    row.peer_name = hooks.peer_name;
+    const Mesh& ref = d.poses[options.extract.reference];
+
+    ExtractResult given, remeshed;
+    row.given = extract_run(d.poses, d.source_vertex, d.truth, options, reporter, &given);
+    reporter.info(d.name + ": " + std::to_string(d.poses.size()) + " poses as given: " +
+                  (row.given.ran ? std::to_string(row.given.joints) + " joints in " +
+                                       std::to_string(row.given.timings.total) + " s"
+                                 : "failed: " + row.given.error));
+
+    if (hooks.remesh) {
+      // One generator per set, seeded by the set's position, so removing a set does not change the others.
+      std::mt19937 rng(options.seed * 1000003u + static_cast<unsigned>(s));
+      const int target_faces = d.remesh_faces > 0 ? d.remesh_faces : ref.num_faces();
+      std::vector<Mesh> poses;
+      const auto t0 = Clock::now();
+      try {
+        for (size_t k = 0; k < d.poses.size(); ++k) {
+          const Mesh& m = d.poses[k];
+          // Edge length of equilateral triangles tiling the area with target_faces, x 1.08: CGAL's isotropic
+          // remeshing leaves edges shorter than its target (measured: 14-23% more faces than this estimate).
+          const double base = 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * target_faces));
+          poses.push_back(hooks.remesh(m, base * (1.0 + options.edge_jitter * unit_jitter(rng))));
+        }
+        row.remesh_seconds = seconds_since(t0);
+        int source = -1;
+        if (d.source_vertex >= 0)
+          source = nearest_vertex(poses[options.extract.reference], ref.V().row(d.source_vertex).transpose());
+        row.remeshed = extract_run(poses, source, d.truth, options, reporter, &remeshed);
+      } catch (const Error& e) {
+        row.remeshed.error = std::string("remeshing failed: ") + e.what();
+      }
+      reporter.info(d.name + ": remeshed to " + std::to_string(static_cast<int>(row.remeshed.faces)) +
+                    " faces/pose: " +
+                    (row.remeshed.ran ? std::to_string(row.remeshed.joints) + " joints in " +
+                                            std::to_string(row.remeshed.timings.total) + " s"
+                                      : "failed: " + row.remeshed.error));
+      if (row.given.ran && row.remeshed.ran) {
+        double sum = 0.0;
+        for (size_t k = 0; k < d.poses.size(); ++k)
+          sum += chamfer_joint_to_joint(given.positions[k], remeshed.positions[k]) / d.poses[k].bbox_diagonal();
+        row.invariance_cd_j2j = sum / static_cast<double>(d.poses.size());
+      }
+    }
+
+    if (hooks.peer) {
+      BenchmarkRun& p = row.peer;
+      p.poses = 1;
+      p.faces = ref.num_faces();
+      try {
+        const bool reset = reset_peak_memory();
+        const auto t0 = Clock::now();
+        const Skeleton sk = hooks.peer(ref);
+        p.timings.total = seconds_since(t0);
+        if (reset) p.peak_mb = peak_memory_mb();
+        p.ran = true;
+        p.joints = static_cast<int>(sk.joints.rows());
+        if (!d.truth.empty()) {
+          p.score = score_skeletons({sk}, {d.truth[options.extract.reference]}, {ref.bbox_diagonal()},
+                                    options.tolerance);
+          p.scored = true;
+        }
+      } catch (const Error& e) {
+        p.error = e.what();
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  reporter.progress("benchmark", 1.0);
+  return rows;
+}
+
+namespace {
+
+std::string num(double v, const char* fmt = "%.3f") {
+  if (!std::isfinite(v)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+void markdown_line(std::ostringstream& out, const std::vector<std::string>& cells) {
+  out << "|";
+  for (const auto& c : cells) out << " " << c << " |";
+  out << "\n";
+}
+
+}  // namespace
+
+std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
+  std::ostringstream out;
+  const std::vector<std::string> head{"data set", "method", "poses", "triangles/pose", "map source", "harmonic",
+                                      "Reeb graph", "joints", "optimise", "total s", "paper / ours", "peak MB",
+                                      "joints (truth)", "CD-J2J", "CD-J2B", "CD-B2B", "precision", "recall",
+                                      "length spread", "invariance"};
+  markdown_line(out, head);
+  markdown_line(out, std::vector<std::string>(head.size(), "---"));
+  for (const auto& r : rows) {
+    // The remeshed run first (the headline), then the poses as given, then the peer.
+    for (const BenchmarkRun* run : {&r.remeshed, &r.given}) {
+      const BenchmarkRun& m = *run;
+      if (!m.ran && m.error.empty()) continue;  // not attempted (no remesher)
+      std::vector<std::string> c{r.name, run == &r.remeshed ? "hskel (remeshed)" : "hskel (as given)"};
+      if (!m.ran) {
+        c.push_back(std::to_string(m.poses));
+        c.push_back("failed: " + m.error);
+        c.resize(head.size(), "–");
+        markdown_line(out, c);
+        continue;
+      }
+      const auto& t = m.timings;
+      c.insert(c.end(), {std::to_string(m.poses), num(m.faces, "%.0f"), num(t.map_source), num(t.harmonic),
+                         num(t.reeb), num(t.joints), num(t.optimise), "**" + num(t.total) + "**",
+                         r.paper_seconds > 0 && run == &r.remeshed ? num(r.paper_seconds / t.total, "%.0fx") : "–",
+                         num(m.peak_mb, "%.0f"),
+                         std::to_string(m.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
+                         m.scored ? num(m.score.cd_j2j) : "–", m.scored ? num(m.score.cd_j2b) : "–",
+                         m.scored ? num(m.score.cd_b2b) : "–", m.scored ? num(m.score.precision, "%.2f") : "–",
+                         m.scored ? num(m.score.recall, "%.2f") : "–", num(m.length_spread, "%.1e"),
+                         run == &r.remeshed ? num(r.invariance_cd_j2j) : "–"});
+      markdown_line(out, c);
+    }
+    if (r.peer.ran || !r.peer.error.empty()) {
+      const BenchmarkRun& p = r.peer;
+      std::vector<std::string> q{r.name, r.peer_name + " (pose 0)"};
+      if (!p.ran) {
+        q.push_back("1");
+        q.push_back("failed: " + p.error);
+        q.resize(head.size(), "–");
+      } else {
+        q.insert(q.end(), {"1", num(p.faces, "%.0f"), "–", "–", "–", "–", "–", num(p.timings.total), "–",
+                           num(p.peak_mb, "%.0f"),
+                           std::to_string(p.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
+                           p.scored ? num(p.score.cd_j2j) : "–", p.scored ? num(p.score.cd_j2b) : "–",
+                           p.scored ? num(p.score.cd_b2b) : "–", p.scored ? num(p.score.precision, "%.2f") : "–",
+                           p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–"});
+      }
+      markdown_line(out, q);
+    }
+  }
+  out << "\nStage columns are seconds of the extraction (remeshing itself not included); "
+         "\"paper / ours\" divides the paper's Table 1 total for the same setting by ours. CD columns are "
+         "fractions of each pose's bounding-box diagonal, averaged over the poses; precision and recall count "
+         "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
+         "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "
+         "from the remeshed poses. LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
+         "yet.\n";
+  bool any_source = false;
+  for (const auto& r : rows) any_source = any_source || !r.source_note.empty();
+  if (any_source) {
+    out << "\nSources: ";
+    for (size_t i = 0; i < rows.size(); ++i)
+      out << (i ? "; " : "") << rows[i].name << " " << (rows[i].source_note.empty() ? "?" : rows[i].source_note);
+    out << ".\n";
+  }
+  return out.str();
+}
+
+namespace {
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json run_json(const BenchmarkRun& r) {
+  nlohmann::json j{{"ran", r.ran}, {"poses", r.poses}, {"faces_per_pose", r.faces}};
+  if (!r.error.empty()) j["error"] = r.error;
+  if (!r.ran) return j;
+  j["joints"] = r.joints;
+  j["seconds"] = {{"map_source", r.timings.map_source}, {"harmonic", r.timings.harmonic},
+                  {"reeb", r.timings.reeb},             {"joints", r.timings.joints},
+                  {"optimise", r.timings.optimise},     {"total", r.timings.total}};
+  j["peak_mb"] = finite_or_null(r.peak_mb);
+  j["length_spread"] = finite_or_null(r.length_spread);
+  if (r.scored)
+    j["score"] = {{"cd_j2j", r.score.cd_j2j},       {"cd_j2b", r.score.cd_j2b},       {"cd_b2b", r.score.cd_b2b},
+                  {"precision", r.score.precision}, {"recall", r.score.recall},       {"matched_error", r.score.matched_error}};
+  return j;
+}
+
+}  // namespace
+
+std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const BenchmarkOptions& options) {
+  nlohmann::json j{{"format", "hskel-benchmark"},
+                   {"version", 1},
+                   {"seed", options.seed},
+                   {"edge_jitter", options.edge_jitter},
+                   {"tolerance", options.tolerance}};
+  j["rows"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json row{{"name", r.name},
+                       {"source", r.source_note},
+                       {"truth_joints", r.truth_joints},
+                       {"paper_seconds", r.paper_seconds > 0 ? nlohmann::json(r.paper_seconds) : nlohmann::json(nullptr)},
+                       {"remesh_seconds", finite_or_null(r.remesh_seconds)},
+                       {"given", run_json(r.given)},
+                       {"remeshed", run_json(r.remeshed)},
+                       {"invariance_cd_j2j", finite_or_null(r.invariance_cd_j2j)},
+                       {"lbs_rmse", finite_or_null(r.lbs_rmse)}};
+    if (r.paper_seconds > 0 && r.remeshed.ran) row["paper_over_ours"] = r.paper_seconds / r.remeshed.timings.total;
+    if (r.peer.ran || !r.peer.error.empty()) {
+      row["peer"] = run_json(r.peer);
+      row["peer"]["name"] = r.peer_name;
+    }
+    j["rows"].push_back(std::move(row));
+  }
+  return j.dump(1) + "\n";
+}
+
+}  // namespace hskel

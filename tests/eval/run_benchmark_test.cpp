@@ -1,0 +1,216 @@
+// The benchmark protocol (issue 4 item 3), including the quick smoke version of the full run that is part of
+// the default test run: the synthetic figure through the whole protocol (remeshed by CGAL when the optional
+// target is built), scored against its known joints.
+#include "hskel/eval/run_benchmark.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "hskel/core/error.h"
+#include "hskel/eval/shared_datasets.h"
+#include "hskel/mesh/icosphere.h"
+#include "test_support.h"
+#ifdef HSKEL_HAVE_CGAL
+#include "hskel/peer/mcf_skeleton.h"
+#include "hskel/remesh/isotropic_remesh.h"
+#endif
+
+namespace hskel {
+namespace {
+
+SyntheticFigureOptions small_figure() {
+  SyntheticFigureOptions o;
+  o.num_poses = 3;
+  o.cell_size = 0.04;
+  return o;
+}
+
+const BenchmarkDataset& small_synthetic() {
+  static const BenchmarkDataset d = synthetic_dataset(small_figure());
+  return d;
+}
+
+TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
+  const BenchmarkDataset& d = small_synthetic();
+  ASSERT_EQ(d.poses.size(), 3u);
+  ASSERT_EQ(d.truth.size(), 3u);
+  BenchmarkHooks hooks;
+#ifdef HSKEL_HAVE_CGAL
+  hooks.remesh = [](const Mesh& m, double edge) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = edge;
+    return isotropic_remesh(m, o);
+  };
+  hooks.peer = [](const Mesh& m) { return mcf_skeleton(m); };
+  hooks.peer_name = "CGAL MCF";
+#endif
+  int progress_calls = 0;
+  double last_fraction = -1.0;
+  Reporter rep;
+  rep.on_progress = [&](const std::string& stage, double f) {
+    if (stage == "benchmark") ++progress_calls, last_fraction = f;
+  };
+  const auto rows = run_benchmark({d}, hooks, {}, rep);
+  ASSERT_EQ(rows.size(), 1u);
+  const BenchmarkRow& r = rows[0];
+  EXPECT_EQ(r.name, "synthetic");
+  EXPECT_EQ(r.truth_joints, d.truth[0].joints.rows());
+  EXPECT_GE(progress_calls, 2);
+  EXPECT_EQ(last_fraction, 1.0);
+
+  ASSERT_TRUE(r.given.ran) << r.given.error;
+  EXPECT_TRUE(r.given.scored);
+  EXPECT_EQ(r.given.poses, 3);
+  EXPECT_GT(r.given.joints, 5);
+  EXPECT_LT(r.given.length_spread, 1e-6);
+  EXPECT_GT(r.given.timings.total, 0.0);
+  EXPECT_LE(r.given.timings.harmonic + r.given.timings.reeb + r.given.timings.optimise, r.given.timings.total * 1.01);
+  // A real skeleton of the figure: close to its known joints (the full issue-3 targets are tested in
+  // tests/skeleton; this guards the protocol's scoring, e.g. joints compared in the wrong pose).
+  EXPECT_LT(r.given.score.cd_j2j, 0.08);
+  EXPECT_GT(r.given.score.recall, 0.4);
+  EXPECT_TRUE(std::isnan(r.lbs_rmse));
+
+#ifdef HSKEL_HAVE_CGAL
+  ASSERT_TRUE(r.remeshed.ran) << r.remeshed.error;
+  EXPECT_TRUE(r.remeshed.scored);
+  EXPECT_NE(r.remeshed.faces, r.given.faces);  // every pose has its own triangulation
+  EXPECT_GT(r.remesh_seconds, 0.0);
+  EXPECT_LT(r.remeshed.score.cd_j2j, 0.08);
+  ASSERT_TRUE(std::isfinite(r.invariance_cd_j2j));
+  EXPECT_LT(r.invariance_cd_j2j, 0.05);
+  ASSERT_TRUE(r.peer.ran) << r.peer.error;
+  EXPECT_TRUE(r.peer.scored);
+  EXPECT_GT(r.peer.joints, 10);
+  EXPECT_LT(r.peer.score.cd_j2j, 0.08);
+#else
+  EXPECT_FALSE(r.remeshed.ran);
+  EXPECT_TRUE(std::isnan(r.invariance_cd_j2j));
+#endif
+
+  const std::string md = benchmark_markdown(rows);
+  EXPECT_NE(md.find("| data set | method | poses |"), std::string::npos);
+  EXPECT_NE(md.find("| synthetic | hskel (as given) | 3 |"), std::string::npos);
+  const auto j = nlohmann::json::parse(benchmark_json(rows, {}));
+  EXPECT_EQ(j.at("format"), "hskel-benchmark");
+  ASSERT_EQ(j.at("rows").size(), 1u);
+  const auto& jr = j["rows"][0];
+  EXPECT_EQ(jr.at("name"), "synthetic");
+  EXPECT_TRUE(jr.at("lbs_rmse").is_null());  // NaN is written as null, not as invalid JSON
+  EXPECT_TRUE(jr.at("paper_seconds").is_null());
+  EXPECT_NEAR(jr["given"]["score"]["cd_j2j"].get<double>(), r.given.score.cd_j2j, 1e-12);
+  EXPECT_EQ(jr["given"]["joints"].get<int>(), r.given.joints);
+}
+
+// The remeshing edge lengths come from the seed: the same seed gives the same triangulations, another seed
+// others, and every length stays within the jitter of the target. The peer row is scored by the same metrics:
+// a peer that returns the truth itself scores 0 and precision = recall = 1.
+TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
+  BenchmarkDataset d = small_synthetic();
+  d.remesh_faces = 5000;
+  std::vector<double> lengths;
+  BenchmarkHooks hooks;
+  hooks.remesh = [&](const Mesh& m, double edge) {
+    lengths.push_back(edge);
+    return m;
+  };
+  hooks.peer = [&](const Mesh&) { return d.truth[0]; };
+  hooks.peer_name = "truth";
+  BenchmarkOptions o;
+  o.extract.refine = false;  // speed: the optimiser is not under test here
+  const auto a = run_benchmark({d}, hooks, o);
+  const std::vector<double> first = lengths;
+  lengths.clear();
+  run_benchmark({d}, hooks, o);
+  EXPECT_EQ(lengths, first);
+  lengths.clear();
+  o.seed = 7;
+  run_benchmark({d}, hooks, o);
+  ASSERT_EQ(lengths.size(), 3u);
+  EXPECT_NE(lengths, first);
+  for (size_t k = 0; k < lengths.size(); ++k) {
+    const double base = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 5000));
+    EXPECT_GE(lengths[k], base * (1.0 - o.edge_jitter) - 1e-12);
+    EXPECT_LE(lengths[k], base * (1.0 + o.edge_jitter) + 1e-12);
+  }
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_TRUE(a[0].peer.ran);
+  EXPECT_EQ(a[0].peer_name, "truth");
+  EXPECT_NEAR(a[0].peer.score.cd_j2j, 0.0, 1e-12);
+  EXPECT_NEAR(a[0].peer.score.precision, 1.0, 1e-12);
+  EXPECT_NEAR(a[0].peer.score.recall, 1.0, 1e-12);
+  // The "remeshed" poses are the given ones here: the two extractions agree exactly.
+  ASSERT_TRUE(a[0].remeshed.ran);
+  EXPECT_NEAR(a[0].invariance_cd_j2j, 0.0, 1e-9);
+  EXPECT_EQ(a[0].remeshed.joints, a[0].given.joints);
+}
+
+TEST(RunBenchmark, FailuresAreReportedPerSetOrThrown) {
+  const BenchmarkDataset& fig = small_synthetic();
+  BenchmarkDataset one;
+  one.name = "one";
+  one.poses = {fig.poses[0]};
+  EXPECT_THROW(run_benchmark({one}, {}), InvalidInput);
+  BenchmarkDataset bad_truth = fig;
+  bad_truth.truth.pop_back();
+  EXPECT_THROW(run_benchmark({bad_truth}, {}), InvalidInput);
+  BenchmarkOptions bad;
+  bad.edge_jitter = 1.5;
+  EXPECT_THROW(run_benchmark({fig}, {}, bad), InvalidInput);
+
+  // Two different shapes: the extraction throws; the row keeps the message and the run goes on.
+  BenchmarkDataset mixed;
+  mixed.name = "mixed";
+  mixed.poses = {fig.poses[0], icosphere(3, 0.5)};
+  mixed.source_vertex = fig.source_vertex;
+  BenchmarkDataset ok = fig;
+  BenchmarkOptions o;
+  o.extract.refine = false;
+  const auto rows = run_benchmark({mixed, ok}, {}, o);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].given.ran);
+  EXPECT_FALSE(rows[0].given.error.empty());
+  EXPECT_TRUE(rows[1].given.ran) << rows[1].given.error;
+  const std::string md = benchmark_markdown(rows);
+  EXPECT_NE(md.find("| mixed | hskel (as given) | 2 | failed: "), std::string::npos);
+}
+
+TEST(SharedDatasets, UnknownNamesAndMissingFolder) {
+  EXPECT_THROW(load_shared_datasets("/nonexistent/shared/data", {"wolf"}), IoError);
+  HSKEL_REQUIRE_SHARED(dir, "");
+  EXPECT_THROW(load_shared_datasets(dir, {"octopus"}), InvalidInput);
+}
+
+TEST(SharedDatasets, GroundTruthSetsLoadWithTheirTruth) {
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/wolf-all");
+  const auto sets = load_shared_datasets(test::shared_data(""), {"wolf", "fox-run", "horse-16"});
+  ASSERT_EQ(sets.size(), 3u);
+  const BenchmarkDataset& wolf = sets[0];
+  EXPECT_EQ(wolf.poses.size(), 7u);
+  ASSERT_EQ(wolf.truth.size(), 7u);
+  EXPECT_EQ(wolf.truth[0].joints.rows(), 22);  // SOURCES.md: wolf 22 joints / 21 bones
+  EXPECT_EQ(wolf.truth[0].bones.size(), 21u);
+  // Posed truth differs from the rest (the poses move) but keeps every bone's length (rigid bone transforms).
+  EXPECT_GT((wolf.truth[1].joints - wolf.truth[0].joints).norm(), 1e-3);
+  for (const auto& [a, b] : wolf.truth[0].bones) {
+    const double rest = (wolf.truth[0].joints.row(a) - wolf.truth[0].joints.row(b)).norm();
+    const double posed = (wolf.truth[3].joints.row(a) - wolf.truth[3].joints.row(b)).norm();
+    EXPECT_NEAR(posed, rest, 1e-4 * wolf.poses[0].bbox_diagonal());
+  }
+  const BenchmarkDataset& fox = sets[1];
+  EXPECT_EQ(fox.poses.size(), 8u);
+  ASSERT_EQ(fox.truth.size(), 8u);
+  EXPECT_EQ(fox.truth[0].joints.rows(), 24);
+  const BenchmarkDataset& horse = sets[2];
+  EXPECT_EQ(horse.poses.size(), 16u);
+  EXPECT_EQ(horse.remesh_faces, 20000);
+  EXPECT_DOUBLE_EQ(horse.paper_seconds, 230.0);
+  EXPECT_TRUE(horse.truth.empty());
+  // The horse faces +z: its source is the nose, the vertex of largest z (vertex 5229 of the Sumner file).
+  EXPECT_EQ(horse.source_vertex, 5229);
+}
+
+}  // namespace
+}  // namespace hskel
