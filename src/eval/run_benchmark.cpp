@@ -2,13 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
 #include "hskel/core/error.h"
 #include "hskel/core/peak_memory.h"
+#include "hskel/io/write_mesh.h"
 #include "hskel/skeleton/map_source.h"
 #include "hskel/skeleton/pose_geometry.h"
 
@@ -53,10 +56,11 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
     std::vector<const Mesh*> ptr;
     for (const auto& m : poses) ptr.push_back(&m);
     const bool reset = reset_peak_memory();
+    const double base_mb = resident_memory_mb();
     const Mesh& ref = poses[options.extract.reference];
     if (source < 0) source = choose_source(pose_geometry(ref), options.extract.map_source).vertex;
     *result = extract_skeleton(ptr, source, options.extract, reporter);
-    if (reset) run.peak_mb = peak_memory_mb();
+    if (reset) run.peak_mb = peak_memory_mb() - base_mb;
     run.ran = true;
     run.joints = static_cast<int>(result->joints.size());
     run.timings = result->timings;
@@ -80,6 +84,13 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
 
 // Uniform in [-1, 1] from the generator's raw output (std::uniform_real_distribution is not specified
 // bit-for-bit across standard libraries; this is, so the seed fixes the triangulations everywhere).
+// FNV-1a of the name: fixed across platforms, unlike std::hash.
+unsigned name_hash(const std::string& name) {
+  std::uint32_t h = 2166136261u;
+  for (const unsigned char c : name) h = (h ^ c) * 16777619u;
+  return h;
+}
+
 double unit_jitter(std::mt19937& rng) { return 2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0; }
 
 }  // namespace
@@ -120,8 +131,9 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
                                  : "failed: " + row.given.error));
 
     if (hooks.remesh) {
-      // One generator per set, seeded by the set's position, so removing a set does not change the others.
-      std::mt19937 rng(options.seed * 1000003u + static_cast<unsigned>(s));
+      // One generator per set, seeded by the seed and the set's name, so that running a subset of the sets
+      // gives each the same triangulations as the full run.
+      std::mt19937 rng(options.seed * 1000003u + name_hash(d.name));
       const int target_faces = d.remesh_faces > 0 ? d.remesh_faces : ref.num_faces();
       std::vector<Mesh> poses;
       const auto t0 = Clock::now();
@@ -132,6 +144,12 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
           // remeshing leaves edges shorter than its target (measured: 14-23% more faces than this estimate).
           const double base = 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * target_faces));
           poses.push_back(hooks.remesh(m, base * (1.0 + options.edge_jitter * unit_jitter(rng))));
+        }
+        if (!options.remeshed_dir.empty()) {
+          std::filesystem::create_directories(options.remeshed_dir);
+          for (size_t k = 0; k < poses.size(); ++k)
+            write_mesh((std::filesystem::path(options.remeshed_dir) / (d.name + "_" + std::to_string(k) + ".obj")).string(),
+                       poses[k]);
         }
         row.remesh_seconds = seconds_since(t0);
         int source = -1;
@@ -160,10 +178,11 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
       p.faces = ref.num_faces();
       try {
         const bool reset = reset_peak_memory();
+        const double base_mb = resident_memory_mb();
         const auto t0 = Clock::now();
         const Skeleton sk = hooks.peer(ref);
         p.timings.total = seconds_since(t0);
-        if (reset) p.peak_mb = peak_memory_mb();
+        if (reset) p.peak_mb = peak_memory_mb() - base_mb;
         p.ran = true;
         p.joints = static_cast<int>(sk.joints.rows());
         if (!d.truth.empty()) {
@@ -250,7 +269,7 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
     }
   }
   out << "\nStage columns are seconds of the extraction (remeshing itself not included); "
-         "\"paper / ours\" divides the paper's Table 1 total for the same setting by ours. CD columns are "
+         "\"peak MB\" is the resident memory the run added at its peak; \"paper / ours\" divides the paper's Table 1 total for the same setting by ours. CD columns are "
          "fractions of each pose's bounding-box diagonal, averaged over the poses; precision and recall count "
          "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
          "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "

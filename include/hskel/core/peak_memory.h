@@ -8,6 +8,9 @@ namespace hskel {
 // Peak resident set size of this process since start or since the last successful reset, in MiB.
 double peak_memory_mb();
 
+// Current resident set size of this process, in MiB.
+double resident_memory_mb();
+
 // Resets the peak to the current resident size so that the next peak_memory_mb() measures what follows.
 // Returns false when the system does not allow it (then peak_memory_mb() keeps the process-wide peak).
 bool reset_peak_memory();

@@ -50,6 +50,7 @@ struct BenchmarkOptions {
   double edge_jitter = 0.1;    // each pose's edge length is the target x (1 + edge_jitter x u), u in [-1, 1]
   double tolerance = 0.05;     // precision / recall matching tolerance, fraction of the diagonal
   ExtractOptions extract;      // passed to every extraction
+  std::string remeshed_dir;    // when set, every remeshed pose is written there as <set>_<pose>.obj
   bool is_valid(std::string* why) const;
 };
 
@@ -63,6 +64,8 @@ struct BenchmarkRun {
   double faces = 0.0;          // mean triangles per pose
   int joints = 0;
   ExtractTimings timings;      // the peer fills only `total`
+  // Peak resident memory while this run worked, above the resident size when it started (the data sets
+  // already loaded by the caller are not counted); NaN where the system cannot reset the peak.
   double peak_mb = kNotMeasured;
   double length_spread = kNotMeasured;
   bool scored = false;         // true when the set has ground truth
