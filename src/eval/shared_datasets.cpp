@@ -113,6 +113,9 @@ BenchmarkDataset load_one(const fs::path& data, const std::string& name, const R
       d.poses.emplace_back(V, welded.mesh.F());
       d.truth.push_back(skeleton_from_parents(f.joint_positions, skinned.joint_parent));
     }
+    // The Fox is low-poly (576 triangles, ears and paws a few triangles wide); an isotropic remesh at that count
+    // cannot follow them, so its remeshed poses are finer (still a triangulation of their own).
+    d.remesh_faces = 4000;
   } else {
     std::string known;
     for (const auto& n : shared_dataset_names()) known += (known.empty() ? "" : ", ") + n;

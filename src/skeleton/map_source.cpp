@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "hskel/core/assignment.h"
@@ -19,6 +20,8 @@ struct Tips {
   std::vector<int> vertex;
   std::vector<Eigen::VectorXd> distance;    // geodesic distance field from each tip
   std::vector<Eigen::VectorXd> descriptor;  // its quantiles
+  std::vector<double> bulk;                 // area within head_radius x sqrt(area) of the tip / area
+  std::vector<double> fine_bulk;            // the same within head_radius / 3 (an ear against a muzzle)
 };
 
 Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
@@ -45,8 +48,76 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
     t.vertex.push_back(mx.vertex);
     t.distance.push_back(g.geodesic->distance({mx.vertex}));
     t.descriptor.push_back(distance_quantiles(g, t.distance.back(), o.quantiles));
+    const double r = o.head_radius * std::sqrt(g.area);
+    double a = 0.0, fine = 0.0;
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      if (t.distance.back()[v] <= r) a += g.ops.vertex_area[v];
+      if (t.distance.back()[v] <= r / 3.0) fine += g.ops.vertex_area[v];
+    }
+    t.bulk.push_back(a / g.area);
+    t.fine_bulk.push_back(fine / g.area);
   }
   return t;
+}
+
+// Reference tips matched one-to-one to pose tips (the smaller set fully matched) by the geodesic distances
+// between tips, an isometry invariant that a per-tip descriptor lacks: a horse's nose and hind hooves have
+// near-identical distance distributions to the rest of the body (measured: the quantile descriptor alone sent
+// the nose to a hoof on 10 of 15 remeshed horse poses), but the nose is far from all four hooves and a hoof is
+// near the other hooves. Minimises sum over matched pairs (i, i') of |d_ref(i, i') / sqrt(A_ref) -
+// d_pose(j, j') / sqrt(A_pose)| plus the descriptor errors, by exhaustive depth-first search with bound (the tip
+// sets are small: at most kMaxTips per side are considered, highest centricity first). Mirror twins (left
+// and right feet) may swap; harmless here: a source on the symmetry plane is equally far from both.
+// Hand-written: a small quadratic assignment, which no available library solves.
+constexpr int kMaxTips = 9;
+
+std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, const Tips& pt, double pose_area) {
+  const bool ref_rows = rt.vertex.size() <= pt.vertex.size();
+  const Tips& A = ref_rows ? rt : pt;  // the smaller set, matched fully
+  const Tips& B = ref_rows ? pt : rt;
+  const double sa = std::sqrt(ref_rows ? ref_area : pose_area), sb = std::sqrt(ref_rows ? pose_area : ref_area);
+  const int na = std::min<int>(static_cast<int>(A.vertex.size()), kMaxTips);
+  const int nb = std::min<int>(static_cast<int>(B.vertex.size()), kMaxTips);
+  Eigen::MatrixXd da(na, na), db(nb, nb), unary(na, nb);
+  for (int i = 0; i < na; ++i)
+    for (int k = 0; k < na; ++k) da(i, k) = A.distance[i][A.vertex[k]] / sa;
+  for (int j = 0; j < nb; ++j)
+    for (int k = 0; k < nb; ++k) db(j, k) = B.distance[j][B.vertex[k]] / sb;
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j)
+      unary(i, j) = relative_error(B.descriptor[j], A.descriptor[i]) +
+                    std::abs(std::log(std::max(B.bulk[j], 1e-12) / std::max(A.bulk[i], 1e-12))) +
+                    std::abs(std::log(std::max(B.fine_bulk[j], 1e-12) / std::max(A.fine_bulk[i], 1e-12)));
+  // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics by up to ~20% (measured:
+  // nose to front hooves, a horse lowering its head), which a relative cost tolerates; the truncation keeps
+  // one badly distorted pair from outweighing the rest.
+  auto pair_cost = [](double a, double b) {
+    return 2.0 * std::min(0.5, std::abs(a - b) / std::max({a, b, 1e-12}));
+  };
+  std::vector<int> current(na, -1), best_map(na, -1);
+  std::vector<char> used(nb, 0);
+  double best = std::numeric_limits<double>::infinity();
+  // Depth-first: assign A's tips in order; the cost of a partial map only grows, so it bounds the search.
+  std::function<void(int, double)> search = [&](int i, double cost) {
+    if (cost >= best) return;
+    if (i == na) {
+      best = cost, best_map = current;
+      return;
+    }
+    for (int j = 0; j < nb; ++j) {
+      if (used[j]) continue;
+      double c = cost + unary(i, j);
+      for (int k = 0; k < i; ++k) c += pair_cost(da(i, k), db(j, current[k]));
+      used[j] = 1, current[i] = j;
+      search(i + 1, c);
+      used[j] = 0, current[i] = -1;
+    }
+  };
+  search(0, 0.0);
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < na; ++i)
+    if (best_map[i] >= 0) pairs.emplace_back(ref_rows ? i : best_map[i], ref_rows ? best_map[i] : i);
+  return pairs;
 }
 
 }  // namespace
@@ -82,59 +153,53 @@ SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& 
   const Eigen::VectorXd ds = ref.geodesic->distance({source});
   const Eigen::VectorXd Ds = distance_quantiles(ref, ds, o.quantiles);
 
-  // Reference tips matched to pose tips by descriptor (mirror twins may swap: harmless, the distances
-  // from a source on the symmetry plane to two mirror tips are equal).
-  const bool ref_rows = rt.vertex.size() <= pt.vertex.size();
-  const int nr = static_cast<int>(ref_rows ? rt.vertex.size() : pt.vertex.size());
-  const int nc = static_cast<int>(ref_rows ? pt.vertex.size() : rt.vertex.size());
-  Eigen::MatrixXd cost(nr, nc);
-  for (int i = 0; i < nr; ++i)
-    for (int j = 0; j < nc; ++j)
-      cost(i, j) = ref_rows ? relative_error(pt.descriptor[j], rt.descriptor[i])
-                            : relative_error(pt.descriptor[i], rt.descriptor[j]);
-  const std::vector<int> a = min_cost_assignment(cost);
-  std::vector<std::pair<int, int>> pairs;  // (ref tip, pose tip)
-  for (int i = 0; i < nr; ++i)
-    if (a[i] >= 0) pairs.emplace_back(ref_rows ? i : a[i], ref_rows ? a[i] : i);
-
-  // The pose tip whose descriptor is nearest the source's: the search starts there.
-  int start_tip = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t j = 0; j < pt.vertex.size(); ++j) {
-    const double e = relative_error(pt.descriptor[j], Ds);
-    if (e < best) best = e, start_tip = static_cast<int>(j);
-  }
+  const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
+  // The search starts at the pose tip matched to the reference tip nearest the source (or, when that tip
+  // has no match, at the pose tip whose descriptor is nearest the source's).
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
-  // A source on a tip (the usual nose) maps to the pose tip whose descriptor matches that tip's: tips are
-  // the best-localised points of a shape, and the trilateration below would only blur them.
+  // Trilateration: the pose vertex x minimising sum over matched tips j of (d_pose(x, t'_j) - d_ref(s, t_j))^2
+  // (over sqrt(area)). Tips near the source are left out of the anchors: which head tip a pose detects (the
+  // nose, an ear) varies with the triangulation, so their match is the least reliable, while the distances to
+  // the far tips (feet, tail) pin the source down (measured on 15 remeshed horse poses: snapping the nose to its
+  // matched tip missed the nose by ~0.4, an ear, on 11 of them).
+  std::vector<std::pair<int, int>> anchors;
+  for (const auto& [ri, pj] : pairs)
+    if (ds[rt.vertex[ri]] > o.head_radius * scale) anchors.emplace_back(ri, pj);
+  if (anchors.size() < 2) anchors = pairs;
+  const Mesh& pm = *pose.mesh;
+  int vertex = -1;
+  double best_fit = std::numeric_limits<double>::infinity();
+  // Trimmed least squares: of n >= 4 anchors the worst (n - 1) / 2 residuals are dropped (one of 4, two of 5
+  // or 6), so that the limbs whose bending changed their distance most cannot pull the source away
+  // (measured: a horse lowering its head shortens the nose-to-front-hoof geodesics by ~20%).
+  const int drop = anchors.size() >= 4 ? (static_cast<int>(anchors.size()) - 1) / 2 : 0;
+  std::vector<double> r2(anchors.size());
+  for (int x = 0; x < pm.num_vertices(); ++x) {
+    if (pm.vertex_component()[x] != pose.component) continue;
+    for (size_t a = 0; a < anchors.size(); ++a) {
+      const auto& [ri, pj] = anchors[a];
+      const double r = pt.distance[pj][x] / pscale - ds[rt.vertex[ri]] / scale;
+      r2[a] = r * r;
+    }
+    std::sort(r2.begin(), r2.end());
+    double fit = 0.0;
+    for (size_t a = 0; a + drop < r2.size(); ++a) fit += r2[a];
+    if (fit < best_fit) best_fit = fit, vertex = x;
+  }
+  if (vertex < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
+  // A source on a tip (the usual nose) snaps to the pose tip it landed next to: tips are the best-localised
+  // points of a shape. (Taking the pose tip matched to the source's tip instead was measured worse: a pose
+  // that detects an ear as a tip matches it to the nose about as often as the nose itself.)
   int ref_tip = -1;
   double ref_tip_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < rt.vertex.size(); ++i)
     if (ds[rt.vertex[i]] < ref_tip_d) ref_tip_d = ds[rt.vertex[i]], ref_tip = static_cast<int>(i);
   if (ref_tip >= 0 && ref_tip_d <= o.tip_snap * scale) {
-    int tip = 0;
-    double e_best = std::numeric_limits<double>::infinity();
-    for (size_t j = 0; j < pt.vertex.size(); ++j) {
-      const double e = relative_error(pt.descriptor[j], rt.descriptor[ref_tip]);
-      if (e < e_best) e_best = e, tip = static_cast<int>(j);
-    }
-    return {pt.vertex[tip], relative_error(pt.descriptor[tip], Ds), "descriptor"};
-  }
-  // Trilateration near that tip: minimise sum over matched tips of (d_pose(x, t'_j) - d_ref(s, t_j))^2.
-  const Eigen::VectorXd& from_start = pt.distance[start_tip];
-  double radius = 0.25 * pscale;
-  for (const auto& [ri, pj] : pairs)
-    if (pj == start_tip) radius = std::max(radius, 2.0 * ds[rt.vertex[ri]] / scale * pscale);
-  int vertex = pt.vertex[start_tip];
-  double best_fit = std::numeric_limits<double>::infinity();
-  for (int x = 0; x < pose.mesh->num_vertices(); ++x) {
-    if (!(from_start[x] <= radius)) continue;
-    double fit = 0.0;
-    for (const auto& [ri, pj] : pairs) {
-      const double r = pt.distance[pj][x] / pscale - ds[rt.vertex[ri]] / scale;
-      fit += r * r;
-    }
-    if (fit < best_fit) best_fit = fit, vertex = x;
+    int tip = -1;
+    double tip_d = 2.0 * o.tip_snap * pscale;
+    for (size_t j = 0; j < pt.vertex.size(); ++j)
+      if (pt.distance[j][vertex] < tip_d) tip_d = pt.distance[j][vertex], tip = static_cast<int>(j);
+    if (tip >= 0) vertex = pt.vertex[tip];
   }
   const Eigen::VectorXd Dx = distance_quantiles(pose, pose.geodesic->distance({vertex}), o.quantiles);
   return {vertex, relative_error(Dx, Ds), "descriptor"};
@@ -156,15 +221,9 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   if (unpaired.empty())
     return {t.vertex[0], "every tip has a mirror twin; took the tip of highest centricity (vertex " +
                              std::to_string(t.vertex[0]) + ")"};
-  const double r = o.head_radius * std::sqrt(g.area);
   int best = unpaired[0];
-  double best_area = -1.0;
-  for (int i : unpaired) {
-    double a = 0.0;
-    for (int v = 0; v < g.mesh->num_vertices(); ++v)
-      if (t.distance[i][v] <= r) a += g.ops.vertex_area[v];
-    if (a > best_area) best_area = a, best = i;
-  }
+  for (int i : unpaired)
+    if (t.bulk[i] > t.bulk[best]) best = i;
   return {t.vertex[best], "vertex " + std::to_string(t.vertex[best]) + " is the bulkiest of " +
                               std::to_string(unpaired.size()) + " protrusion tips without a mirror twin (of " +
                               std::to_string(n) + " tips)"};

@@ -35,11 +35,19 @@ double mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds, cons
 ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const std::vector<Extremity>& ref_ext,
                                  const PoseGeometry& pose, int pose_source, const HarmonicFieldOptions& options,
                                  double max_mismatch, const std::string& pose_name, int quantiles) {
+  // Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to
+  // a tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is
+  // depends on the pose and the triangulation (measured: a remeshed cat pose and a coarse Fox frame lost one
+  // extremity at half the reference's threshold). The assignment below takes the best of the candidates.
   HarmonicFieldOptions o = options;
-  o.min_persistence *= 0.5;
   const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o);
-  const std::vector<Extremity> cand =
-      find_extremities(*pose.mesh, pose.ops, p, pose_source, pose.geodesic->distance({pose_source}), o);
+  const Eigen::VectorXd from_source = pose.geodesic->distance({pose_source});
+  std::vector<Extremity> cand;
+  for (const double factor : {0.5, 0.25, 0.1}) {
+    o.min_persistence = options.min_persistence * factor;
+    cand = find_extremities(*pose.mesh, pose.ops, p, pose_source, from_source, o);
+    if (cand.size() >= ref_ext.size()) break;
+  }
   const int nr = static_cast<int>(ref_ext.size()), nc = static_cast<int>(cand.size());
   if (nc < nr) {
     std::ostringstream msg;

@@ -6,7 +6,11 @@
 
 #include "hskel/core/error.h"
 #include "hskel/synth/synthetic_figure.h"
+#include "hskel/io/read_mesh.h"
 #include "test_support.h"
+#ifdef HSKEL_HAVE_CGAL
+#include "hskel/remesh/isotropic_remesh.h"
+#endif
 
 namespace hskel {
 namespace {
@@ -38,6 +42,31 @@ TEST(MapSource, DescriptorFindsTheNoseOnDifferentTriangulations) {
     EXPECT_LT(m.descriptor_error, 0.1);
   }
 }
+
+#ifdef HSKEL_HAVE_CGAL
+// Real poses, each remeshed to its own triangulation: the horse's nose (the vertex of largest z of the Sumner
+// reference) mapped onto 8 poses, checked against the same material point (vertex 5229 of the pose as shipped,
+// which shares the reference's connectivity). Before tips were matched by their mutual distances and bulk and the
+// trilateration trimmed, 5 of these 8 poses (on the benchmark's triangulations) landed on a hoof, 0.9-1.3 away.
+TEST(MapSource, HorseNoseOnRemeshedPoses) {
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-poses");
+  const Mesh ref_given = read_mesh(dir + "/horse-poses.obj");
+  IsotropicRemeshOptions o;
+  o.target_edge_length = 0.012;  // ~19k triangles
+  const Mesh ref = isotropic_remesh(ref_given, o);
+  int source = 0;
+  (ref.V().rowwise() - ref_given.V().row(5229)).rowwise().squaredNorm().minCoeff(&source);
+  const PoseGeometry gr = pose_geometry(ref);
+  for (int k = 1; k <= 8; ++k) {
+    const Mesh given = read_mesh(dir + "/" + std::to_string(k) + ".obj");
+    o.target_edge_length = 0.012 * (1.0 + 0.03 * (k % 5 - 2));  // a triangulation of its own
+    const Mesh pose = isotropic_remesh(given, o);
+    const SourceMatch m = map_source(gr, source, pose_geometry(pose));
+    const double err = (pose.V().row(m.vertex) - given.V().row(5229)).norm() / given.bbox_diagonal();
+    EXPECT_LT(err, 0.03) << "pose " << k;  // measured 0.012-0.018; an ear is 0.16 away, a hoof 0.35+
+  }
+}
+#endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
   const Mesh& m = figure().poses[0].mesh;
