@@ -211,6 +211,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   extract->add_option("--suppression", x_opts.suppression, "Smallest distance between joints of a branch / sqrt(area)")
       ->capture_default_str();
+  extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
+                      "Descriptor difference below which symmetric limbs share their joints")
+      ->capture_default_str();
   extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
       ->capture_default_str();
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();

@@ -118,6 +118,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                   {"articulation_window", o.articulation_window},
                   {"articulation_scale_degrees", o.articulation_scale_degrees},
                   {"angle_threshold_degrees", o.angle_threshold_degrees},
+                  {"mirror_tolerance", o.mirror_tolerance},
                   {"lambda", o.fit.lambda},
                   {"max_extremity_mismatch", o.max_extremity_mismatch}};
   std::ofstream out(path);

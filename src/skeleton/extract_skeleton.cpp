@@ -158,6 +158,7 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
+  if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -382,16 +383,39 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (size_t t = 0; t < corr[b].size(); ++t)
       res.branch_profile[b].push_back({res.reeb[R].nodes[corr[b][t].node[R]].value, arc[b][t], Dsm[b][t], Asm[b][t],
                                        score[b][t], curve_of(res.reeb[R], corr[b][t].node[R]).center});
-  // Symmetric leaf branches: their extremities share a symmetry group.
+  // Symmetric leaf branches share their joints: their extremities share a symmetry group (equal geodesic
+  // distance to the source) AND are mirror twins, with near-equal geodesic-distance descriptors on the reference.
+  // The distance to the source alone groups a horse's tail with its hind legs (2.17 vs 2.15-2.16), and legs'
+  // joints copied onto the tail (and back) were most of the extra joints on remeshed poses.
   std::vector<int> sym_class(NB, -1);
   {
     std::map<int, std::vector<int>> by_group;
     for (int b = 0; b < NB; ++b)
       if (keep[b].size() == 1) by_group[res.constraints[keep[b][0]].symmetry_group].push_back(b);
+    std::map<int, Eigen::VectorXd> descriptor;  // per extremity
+    for (const auto& [g, members] : by_group)
+      if (members.size() > 1)
+        for (int b : members) {
+          const int e = keep[b][0];
+          descriptor[e] = distance_quantiles(geo[R], geo[R].geodesic->distance({res.constraints[e].vertex}),
+                                             options.map_source.quantiles);
+        }
     int c = 0;
     for (const auto& [g, members] : by_group) {
-      for (int b : members) sym_class[b] = c;
-      ++c;
+      std::vector<int> firsts;  // first member of each class of this group
+      for (int b : members) {
+        int cls = -1;
+        for (int f : firsts) {
+          const Eigen::VectorXd& a = descriptor[keep[b][0]];
+          const Eigen::VectorXd& d = descriptor[keep[f][0]];
+          const double err = members.size() > 1 ? (a - d).norm() / std::max(d.norm(), 1e-300) : 0.0;
+          reporter.debug("mirror test: branches " + std::to_string(b) + " and " + std::to_string(f) +
+                         ": descriptor difference " + std::to_string(err));
+          if (cls < 0 && err < options.mirror_tolerance) cls = sym_class[f];
+        }
+        if (cls < 0) cls = c++, firsts.push_back(b);
+        sym_class[b] = cls;
+      }
     }
   }
   std::vector<std::vector<int>> candidates(NB);  // uniform indices of joints per branch

@@ -58,6 +58,9 @@ struct ExtractOptions {
   bool branch_root_joints = true;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
+  // Leaf branches of one symmetry group share their joints only when their extremities' geodesic-distance
+  // descriptors (distance_quantiles on the reference) differ by less than this (relative): mirror twins.
+  double mirror_tolerance = 0.05;
   bool refine = true;                     // stage 7
   // Poses are processed on up to this many threads (0 = all cores); the reporter is only called from the
   // calling thread.
