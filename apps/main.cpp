@@ -217,6 +217,9 @@ int main(int argc, char** argv) {
   extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
       ->capture_default_str();
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
+  extract->add_option("--fit-tolerance", x_opts.fit.function_tolerance,
+                      "Stage 7 stops when an iteration lowers the cost by less than this fraction")
+      ->capture_default_str();
   extract->add_flag("--no-refine", x_no_refine, "Skip the bone-length refinement (stage 7)");
   extract->add_option("--pose-sources", x_opts.pose_sources,
                       "Explicit source vertex per pose (one per pose, -1 = map from the reference)")
