@@ -5,11 +5,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "bench_support.h"
+#include "hskel/core/peak_memory.h"
 #include "hskel/skeleton/extract_skeleton.h"
 #ifdef HSKEL_HAVE_CGAL
 #include "hskel/remesh/isotropic_remesh.h"
@@ -17,20 +17,6 @@
 
 namespace hskel {
 namespace {
-
-double peak_rss_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::getline(in, key);
-  }
-  return 0.0;
-}
 
 std::vector<std::string> horse_files(int count) {
   std::vector<std::string> out{"sumner-deftransfer/horse-poses/horse-poses.obj"};
@@ -52,7 +38,7 @@ void report(benchmark::State& state, const ExtractResult& r, int faces) {
   state.counters["s_optimise"] = r.timings.optimise;
   state.counters["s_total"] = r.timings.total;
   state.counters["length_spread"] = r.bone_length_spread;
-  state.counters["peak_MB"] = peak_rss_mb();
+  state.counters["peak_MB"] = peak_memory_mb();
 }
 
 void BM_ExtractHorseGallop(benchmark::State& state) {
