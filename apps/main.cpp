@@ -22,9 +22,8 @@
 #include "hskel/io/read_mesh.h"
 #include "hskel/io/write_mesh.h"
 #include "hskel/io/write_skeleton.h"
+#include "hskel/mesh/closest_point.h"
 #include "hskel/skeleton/extract_skeleton.h"
-#include "hskel/skeleton/map_source.h"
-#include "hskel/skeleton/pose_geometry.h"
 #include "hskel/synth/synthetic_figure.h"
 #ifdef HSKEL_HAVE_CGAL
 #include "hskel/peer/mcf_skeleton.h"
@@ -67,12 +66,6 @@ Eigen::Vector3d parse_point(const std::string& s) {
   return p;
 }
 
-int nearest_vertex(const hskel::Mesh& mesh, const Eigen::Vector3d& p) {
-  int best = 0;
-  (mesh.V().rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
-  return best;
-}
-
 struct SourceArgs {
   int vertex = -1;
   std::string point;
@@ -86,7 +79,7 @@ int resolve_source(const hskel::Mesh& mesh, const SourceArgs& s) {
     return s.vertex;
   }
   if (!s.point.empty()) {
-    const int v = nearest_vertex(mesh, parse_point(s.point));
+    const int v = hskel::ClosestPointQuery(mesh).nearest_vertex(parse_point(s.point));
     spdlog::info("source point {} snapped to vertex {}", s.point, v);
     return v;
   }
@@ -129,6 +122,14 @@ void print_harmonic_summary(const hskel::Mesh& mesh, const hskel::HarmonicFieldR
   std::printf("  seconds: operators %.4f  poisson %.4f  extremities %.4f  harmonic %.4f  total %.4f\n",
               r.seconds_operators, r.seconds_poisson, r.seconds_extremities, r.seconds_harmonic,
               r.seconds_operators + r.seconds_poisson + r.seconds_extremities + r.seconds_harmonic);
+}
+
+// Writes `text` to `path`; throws IoError naming the file when it cannot be written.
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.flush();
+  if (!out) throw hskel::IoError(path + ": cannot write");
 }
 
 // Runs `extract` on files already read; prints the one-screen summary and writes DIR.
@@ -330,16 +331,8 @@ int main(int argc, char** argv) {
       if (x_opts.reference < 0 || x_opts.reference >= static_cast<int>(meshes.size()))
         throw hskel::InvalidInput("--reference " + std::to_string(x_opts.reference) + " is not a pose index");
       const hskel::Mesh& ref = meshes[x_opts.reference];
-      int source;
-      if (x_source.vertex >= 0 || !x_source.point.empty()) {
-        source = resolve_source(ref, x_source);
-      } else {
-        const hskel::PoseGeometry g = hskel::pose_geometry(ref);
-        const auto a = hskel::choose_source(g, x_opts.map_source);
-        source = a.vertex;
-        spdlog::info("no source given: chose vertex {} at ({:.4g}, {:.4g}, {:.4g}): {}", source, ref.V()(source, 0),
-                     ref.V()(source, 1), ref.V()(source, 2), a.reason);
-      }
+      // No source given: extract_skeleton chooses one (and says which, and why).
+      const int source = x_source.vertex >= 0 || !x_source.point.empty() ? resolve_source(ref, x_source) : -1;
       return run_extract(x_in, meshes, source, x_opts, x_out, read_s, reporter);
     } else if (eval->parsed()) {
       std::filesystem::path p(v_in);
@@ -382,15 +375,13 @@ int main(int argc, char** argv) {
       std::printf("  precision %.3f  recall %.3f  matched error %.4f  (tolerance %.3f)\n", sc.precision, sc.recall,
                   sc.matched_error, v_tol);
       if (!v_json.empty()) {
-        std::ofstream out(v_json);
-        out << nlohmann::json{{"result", p.string()},         {"truth", v_tgf},
-                              {"poses", N},                   {"cd_j2j", sc.cd_j2j},
-                              {"cd_j2b", sc.cd_j2b},          {"cd_b2b", sc.cd_b2b},
-                              {"precision", sc.precision},    {"recall", sc.recall},
-                              {"matched_error", sc.matched_error}, {"tolerance", v_tol}}
-                   .dump(1)
-            << "\n";
-        if (!out) throw hskel::IoError(v_json + ": cannot write");
+        write_text(v_json, nlohmann::json{{"result", p.string()},         {"truth", v_tgf},
+                                          {"poses", N},                   {"cd_j2j", sc.cd_j2j},
+                                          {"cd_j2b", sc.cd_j2b},          {"cd_b2b", sc.cd_b2b},
+                                          {"precision", sc.precision},    {"recall", sc.recall},
+                                          {"matched_error", sc.matched_error}, {"tolerance", v_tol}}
+                                   .dump(1) +
+                               "\n");
       }
     } else if (synth->parsed()) {
       const auto fig = hskel::synthetic_figure(s_opts, reporter);
@@ -443,9 +434,8 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(b_out);
       const auto md_path = std::filesystem::path(b_out) / "benchmark.md";
       const auto json_path = std::filesystem::path(b_out) / "benchmark.json";
-      std::ofstream(md_path) << md;
-      std::ofstream(json_path) << hskel::benchmark_json(rows, b_opts);
-      if (!std::ofstream(json_path, std::ios::app)) throw hskel::IoError(json_path.string() + ": cannot write");
+      write_text(md_path.string(), md);
+      write_text(json_path.string(), hskel::benchmark_json(rows, b_opts));
       std::printf("%s\n", md.c_str());
       std::printf("benchmark of %zu data sets in %.1f s -> %s, %s\n", rows.size(),
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
@@ -487,7 +477,7 @@ int main(int argc, char** argv) {
                                {"positions", {{sk.joints(i, 0), sk.joints(i, 1), sk.joints(i, 2)}}}});
       std::filesystem::create_directories(m_out);
       const std::string path = (std::filesystem::path(m_out) / "skeleton.json").string();
-      std::ofstream(path) << j.dump(1) << "\n";
+      write_text(path, j.dump(1) + "\n");
       std::printf("%s: CGAL mean-curvature-flow skeleton, %ld nodes, %zu edges in %.3f s -> %s\n", m_in.c_str(),
                   static_cast<long>(sk.joints.rows()), sk.bones.size(), sec, path.c_str());
     } else if (remesh->parsed()) {

@@ -5,12 +5,30 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
 #include <random>
 #include <vector>
 
 namespace hskel::test {
 
 Mesh icosphere(int subdivisions, double radius) { return ::hskel::icosphere(subdivisions, radius); }
+
+const SyntheticFigure& cached_synthetic_figure(int num_poses, double cell_size, unsigned seed) {
+  static std::mutex mutex;
+  static std::map<std::tuple<int, double, unsigned>, std::unique_ptr<SyntheticFigure>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[{num_poses, cell_size, seed}];
+  if (!slot) {
+    SyntheticFigureOptions o;
+    o.num_poses = num_poses;
+    o.cell_size = cell_size;
+    o.seed = seed;
+    slot = std::make_unique<SyntheticFigure>(synthetic_figure(o));
+  }
+  return *slot;
+}
 
 Mesh open_cylinder(double radius, double height, int segments, int rings) {
   Eigen::MatrixX3d V((rings + 1) * segments, 3);

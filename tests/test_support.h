@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hskel/mesh/mesh.h"
+#include "hskel/synth/synthetic_figure.h"
 
 namespace hskel::test {
 
@@ -16,6 +17,10 @@ Mesh icosphere(int subdivisions, double radius = 1.0);
 Mesh open_cylinder(double radius, double height, int segments, int rings);
 // Torus around z with major radius R and minor radius r.
 Mesh torus(double R, double r, int major_segments, int minor_segments);
+
+// The synthetic figure with these options changed from the defaults, generated once per test process and
+// argument set (tests of several modules share the same small figures).
+const SyntheticFigure& cached_synthetic_figure(int num_poses, double cell_size, unsigned seed = 1);
 
 // Absolute path of a file under ../shared/data, or "" when it does not exist (a newcomer's clone).
 std::string shared_data(const std::string& relative);

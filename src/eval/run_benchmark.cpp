@@ -12,8 +12,7 @@
 #include "hskel/core/error.h"
 #include "hskel/core/peak_memory.h"
 #include "hskel/io/write_mesh.h"
-#include "hskel/skeleton/map_source.h"
-#include "hskel/skeleton/pose_geometry.h"
+#include "hskel/mesh/closest_point.h"
 
 namespace hskel {
 
@@ -33,12 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-int nearest_vertex(const Mesh& mesh, const Eigen::Vector3d& p) {
-  int best = 0;
-  (mesh.V().rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
-  return best;
-}
-
 std::vector<int> joint_parents(const ExtractResult& r) {
   std::vector<int> parent;
   for (const auto& j : r.joints) parent.push_back(j.parent);
@@ -57,8 +50,6 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
     for (const auto& m : poses) ptr.push_back(&m);
     const bool reset = reset_peak_memory();
     const double base_mb = resident_memory_mb();
-    const Mesh& ref = poses[options.extract.reference];
-    if (source < 0) source = choose_source(pose_geometry(ref), options.extract.map_source).vertex;
     *result = extract_skeleton(ptr, source, options.extract, reporter);
     if (reset) run.peak_mb = peak_memory_mb() - base_mb;
     run.ran = true;
@@ -154,7 +145,8 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         row.remesh_seconds = seconds_since(t0);
         int source = -1;
         if (d.source_vertex >= 0)
-          source = nearest_vertex(poses[options.extract.reference], ref.V().row(d.source_vertex).transpose());
+          source = ClosestPointQuery(poses[options.extract.reference])
+                       .nearest_vertex(ref.V().row(d.source_vertex).transpose());
         row.remeshed = extract_run(poses, source, d.truth, options, reporter, &remeshed);
       } catch (const Error& e) {
         row.remeshed.error = std::string("remeshing failed: ") + e.what();

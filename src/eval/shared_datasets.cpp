@@ -69,7 +69,6 @@ std::vector<std::string> numbered(const std::string& prefix, int first, int last
 
 BenchmarkDataset load_one(const fs::path& data, const std::string& name, const Reporter& reporter) {
   BenchmarkDataset d;
-  d.name = name;
   const fs::path sumner = data / "sumner-deftransfer";
   if (name == "horse-16") {
     // The paper's Table 1 setting: 16 poses of ~20k triangles (230 s in 2009). The 11 horse poses and the first
@@ -90,7 +89,8 @@ BenchmarkDataset load_one(const fs::path& data, const std::string& name, const R
     read_poses(d, sumner, rel, reporter);
   } else if (name == "crane" || name == "samba") {
     std::vector<std::string> rel;
-    for (int f = 0; f <= 154; f += 22) rel.push_back(numbered(name + "/mesh_", f, f, 4)[0] + ".obj");
+    for (const auto& frame : {"0000", "0022", "0044", "0066", "0088", "0110", "0132", "0154"})
+      rel.push_back(name + "/mesh_" + frame + ".obj");
     read_poses(d, data / "vlasic-mesh-animation", rel, reporter);
   } else if (name == "wolf") {
     d = hyperspectral(data, "wolf", "wolf_clean.obj", "poses-1", numbered("wolf-", 1, 6, 1), reporter);
@@ -107,10 +107,8 @@ BenchmarkDataset load_one(const fs::path& data, const std::string& name, const R
     const GltfSkinnedMesh skinned = read_gltf_skin(file);
     const WeldedSkin welded = weld_gltf_skin(skinned, {}, reporter);
     for (const PosedFrame& f : pose_gltf_animation(skinned, "Run", 8)) {
-      Eigen::MatrixX3d V(welded.source_vertex.size(), 3);
-      for (size_t v = 0; v < welded.source_vertex.size(); ++v) V.row(v) = f.vertices.row(welded.source_vertex[v]);
       d.files.push_back(file + "#Run@" + std::to_string(f.time));
-      d.poses.emplace_back(V, welded.mesh.F());
+      d.poses.push_back(posed_mesh(welded, f));
       d.truth.push_back(skeleton_from_parents(f.joint_positions, skinned.joint_parent));
     }
     // The Fox is low-poly (576 triangles, ears and paws a few triangles wide); an isotropic remesh at that count

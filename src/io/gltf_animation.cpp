@@ -402,6 +402,16 @@ WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions&
   return w;
 }
 
+Mesh posed_mesh(const WeldedSkin& welded, const PosedFrame& frame) {
+  Eigen::MatrixX3d V(welded.source_vertex.size(), 3);
+  for (size_t v = 0; v < welded.source_vertex.size(); ++v) {
+    if (welded.source_vertex[v] >= frame.vertices.rows())
+      throw InvalidInput("posed_mesh: the frame has fewer vertices than the welded skin refers to");
+    V.row(v) = frame.vertices.row(welded.source_vertex[v]);
+  }
+  return Mesh(V, welded.mesh.F());
+}
+
 std::vector<std::string> write_posed_frames(const std::string& dir, const GltfSkinnedMesh& skinned,
                                             const std::string& animation_name,
                                             const std::vector<PosedFrame>& frames, const Reporter& reporter) {
@@ -416,13 +426,10 @@ std::vector<std::string> write_posed_frames(const std::string& dir, const GltfSk
     const PosedFrame& f = frames[k];
     if (f.vertices.rows() != skinned.rest_vertices.rows() || f.joint_positions.rows() != nj)
       throw InvalidInput("frame " + std::to_string(k) + " does not belong to " + skinned.source);
-    Eigen::MatrixX3d V(welded.source_vertex.size(), 3);
-    for (size_t v = 0; v < welded.source_vertex.size(); ++v)
-      V.row(v) = f.vertices.row(welded.source_vertex[v]);
     char name[32];
     std::snprintf(name, sizeof name, "pose_%02zu.obj", k);
     const std::string path = (std::filesystem::path(dir) / name).string();
-    write_mesh(path, Mesh(V, welded.mesh.F()));
+    write_mesh(path, posed_mesh(welded, f));
     written.push_back(path);
     poses.push_back({{"file", name}, {"time", f.time}});
     reporter.progress("write posed frames", static_cast<double>(k + 1) / frames.size());

@@ -62,6 +62,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
         {{"vertex", p.source_vertex}, {"method", p.source_method}, {"descriptor_error", p.source_error}});
   }
   j["source"] = {{"reference_vertex", r.poses[o.reference].source_vertex}, {"per_pose", src}};
+  if (!r.source_choice.empty()) j["source"]["automatic"] = r.source_choice;
   json boundary = json::array();
   for (size_t i = 0; i < r.constraints.size(); ++i) {
     const Extremity& e = r.constraints[i];

@@ -176,9 +176,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   for (int k = 0; k < N; ++k)
     if (!poses[k]) throw InvalidInput(pose_name(k) + " is null");
   const Mesh& ref_mesh = *poses[R];
-  if (source_vertex < 0 || source_vertex >= ref_mesh.num_vertices())
+  if (source_vertex < -1 || source_vertex >= ref_mesh.num_vertices())
     throw InvalidInput("source vertex " + std::to_string(source_vertex) + " is out of range for the reference (" +
-                       std::to_string(ref_mesh.num_vertices()) + " vertices)");
+                       std::to_string(ref_mesh.num_vertices()) + " vertices; -1 chooses one automatically)");
   const auto t_total = Clock::now();
   ExtractResult res;
   res.poses.resize(N);
@@ -193,11 +193,18 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   });
   reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
+
+  // 1. Source on every pose (chosen on the reference first when not given).
+  t0 = Clock::now();
+  if (source_vertex < 0) {
+    const AutoSource a = choose_source(geo[R], options.map_source);
+    source_vertex = a.vertex;
+    res.source_choice = a.reason;
+    reporter.info("no source given: chose vertex " + std::to_string(a.vertex) + ": " + a.reason);
+  }
   if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
     reporter.warn("the source vertex is not on the reference's largest component");
 
-  // 1. Source on every pose.
-  t0 = Clock::now();
   if (!options.pose_sources.empty() && static_cast<int>(options.pose_sources.size()) != N)
     throw InvalidInput("pose_sources needs one entry per pose (" + std::to_string(N) + "), got " +
                        std::to_string(options.pose_sources.size()));
@@ -206,6 +213,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     if (v < -1 || v >= poses[k]->num_vertices())
       throw InvalidInput(pose_name(k) + ": explicit source vertex " + std::to_string(v) + " is out of range");
   }
+  const SourceMapper mapper(geo[R], source_vertex, options.map_source);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     if (k != R && !options.pose_sources.empty() && options.pose_sources[k] >= 0) {
@@ -215,10 +223,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
     if (k == R) {
       pr.source_vertex = source_vertex;
-      pr.source_method = "given";
+      pr.source_method = res.source_choice.empty() ? "given" : "automatic";
       return;
     }
-    const SourceMatch m = map_source(geo[R], source_vertex, geo[k], options.map_source);
+    const SourceMatch m = mapper.map(geo[k]);
     pr.source_vertex = m.vertex;
     pr.source_method = m.method;
     pr.source_error = m.descriptor_error;
@@ -240,6 +248,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     reporter.info("reference: " + std::to_string(res.constraints.size()) + " extremities in " +
                   std::to_string(groups) + " symmetry groups");
   }
+  // The reference side of the extremity matching (distances and descriptors from each extremity), once; also
+  // used below to tell mirror twins.
+  const ReferenceExtremities ref_ext = reference_extremities(geo[R], source_vertex, res.constraints,
+                                                             options.map_source.quantiles);
   res.f.resize(N);
   std::vector<int> swaps(N, 0);
   parallel_for(N, options.threads, [&](int k) {
@@ -249,8 +261,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     if (k == R || shares_connectivity[k]) {
       for (const auto& e : res.constraints) pr.extremity_vertices.push_back(e.vertex);
     } else {
-      const ExtremityMatch em = match_extremities(geo[R], source_vertex, res.constraints, geo[k], pr.source_vertex,
-                                                  options.harmonic, options.max_extremity_mismatch, pose_name(k),
+      const ExtremityMatch em = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
+                                                  options.max_extremity_mismatch, pose_name(k),
                                                   options.map_source.quantiles);
       pr.extremity_vertices = em.vertices;
       pr.extremity_mismatch = em.max_mismatch;
@@ -392,23 +404,15 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     std::map<int, std::vector<int>> by_group;
     for (int b = 0; b < NB; ++b)
       if (keep[b].size() == 1) by_group[res.constraints[keep[b][0]].symmetry_group].push_back(b);
-    std::map<int, Eigen::VectorXd> descriptor;  // per extremity
-    for (const auto& [g, members] : by_group)
-      if (members.size() > 1)
-        for (int b : members) {
-          const int e = keep[b][0];
-          descriptor[e] = distance_quantiles(geo[R], geo[R].geodesic->distance({res.constraints[e].vertex}),
-                                             options.map_source.quantiles);
-        }
     int c = 0;
     for (const auto& [g, members] : by_group) {
       std::vector<int> firsts;  // first member of each class of this group
       for (int b : members) {
         int cls = -1;
         for (int f : firsts) {
-          const Eigen::VectorXd& a = descriptor[keep[b][0]];
-          const Eigen::VectorXd& d = descriptor[keep[f][0]];
-          const double err = members.size() > 1 ? (a - d).norm() / std::max(d.norm(), 1e-300) : 0.0;
+          const Eigen::VectorXd& a = ref_ext.descriptor[keep[b][0]];
+          const Eigen::VectorXd& d = ref_ext.descriptor[keep[f][0]];
+          const double err = (a - d).norm() / std::max(d.norm(), 1e-300);
           reporter.debug("mirror test: branches " + std::to_string(b) + " and " + std::to_string(f) +
                          ": descriptor difference " + std::to_string(err));
           if (cls < 0 && err < options.mirror_tolerance) cls = sym_class[f];

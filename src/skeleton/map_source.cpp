@@ -4,8 +4,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 
-#include "hskel/core/assignment.h"
 #include "hskel/core/error.h"
 #include "hskel/geometry/persistent_maxima.h"
 
@@ -64,9 +65,11 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
 // between tips, an isometry invariant that a per-tip descriptor lacks: a horse's nose and hind hooves have
 // near-identical distance distributions to the rest of the body (measured: the quantile descriptor alone sent
 // the nose to a hoof on 10 of 15 remeshed horse poses), but the nose is far from all four hooves and a hoof is
-// near the other hooves. Minimises sum over matched pairs (i, i') of |d_ref(i, i') / sqrt(A_ref) -
-// d_pose(j, j') / sqrt(A_pose)| plus the descriptor errors, by exhaustive depth-first search with bound (the tip
-// sets are small: at most kMaxTips per side are considered, highest centricity first). Mirror twins (left
+// near the other hooves. Minimises, over one-to-one maps, the sum over matched pairs (i, i') of the truncated
+// relative difference of d_ref(i, i') / sqrt(A_ref) and d_pose(j, j') / sqrt(A_pose), plus per matched tip its
+// descriptor error and the log-ratios of its bulk at two radii (a muzzle is bulkier than a hoof or an ear), by
+// exhaustive depth-first search with bound (the tip sets are small: at most kMaxTips per side are considered,
+// highest centricity first). Mirror twins (left
 // and right feet) may swap; harmless here: a source on the symmetry plane is equally far from both.
 // Hand-written: a small quadratic assignment, which no available library solves.
 constexpr int kMaxTips = 9;
@@ -141,21 +144,49 @@ std::vector<int> surface_tips(const PoseGeometry& g, const MapSourceOptions& opt
   return compute_tips(g, options).vertex;
 }
 
-SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose, const MapSourceOptions& o) {
+// What a SourceMapper computes once: the reference's tips and the source's distances and descriptor.
+struct SourceMapper::Reference {
+  const PoseGeometry* geometry = nullptr;
+  int source = -1;
+  MapSourceOptions options;
+  Tips tips;
+  Eigen::VectorXd ds;  // geodesic distance from the source
+  Eigen::VectorXd Ds;  // its quantiles
+  std::once_flag computed;
+};
+
+SourceMapper::SourceMapper(const PoseGeometry& ref, int source, const MapSourceOptions& o) {
   std::string why;
   if (!o.is_valid(&why)) throw InvalidInput("map source options: " + why);
   if (source < 0 || source >= ref.mesh->num_vertices())
     throw InvalidInput("map_source: source vertex " + std::to_string(source) + " is out of range");
-  if (same_connectivity(*ref.mesh, *pose.mesh)) return {source, 0.0, "identical-connectivity"};
+  auto r = std::make_shared<Reference>();
+  r->geometry = &ref;
+  r->source = source;
+  r->options = o;
+  ref_ = r;
+}
 
-  const Tips rt = compute_tips(ref, o), pt = compute_tips(pose, o);
+SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
+  const PoseGeometry& ref = *ref_->geometry;
+  const int source = ref_->source;
+  const MapSourceOptions& o = ref_->options;
+  if (same_connectivity(*ref.mesh, *pose.mesh)) return {source, 0.0, "identical-connectivity"};
+  // The reference's side is computed on first use (a set whose poses all share the reference's connectivity
+  // never needs it) and once for all poses; map() may be called from several threads.
+  std::call_once(ref_->computed, [&] {
+    Reference& r = *ref_;
+    r.tips = compute_tips(ref, o);
+    r.ds = ref.geodesic->distance({source});
+    r.Ds = distance_quantiles(ref, r.ds, o.quantiles);
+  });
+  const Tips& rt = ref_->tips;
+  const Eigen::VectorXd& ds = ref_->ds;
+  const Eigen::VectorXd& Ds = ref_->Ds;
+  const Tips pt = compute_tips(pose, o);
   if (pt.vertex.empty() || rt.vertex.empty()) throw InvalidInput("map_source: a pose has no protrusion tip");
-  const Eigen::VectorXd ds = ref.geodesic->distance({source});
-  const Eigen::VectorXd Ds = distance_quantiles(ref, ds, o.quantiles);
 
   const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
-  // The search starts at the pose tip matched to the reference tip nearest the source (or, when that tip
-  // has no match, at the pose tip whose descriptor is nearest the source's).
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
   // Trilateration: the pose vertex x minimising sum over matched tips j of (d_pose(x, t'_j) - d_ref(s, t_j))^2
   // (over sqrt(area)). Tips near the source are left out of the anchors: which head tip a pose detects (the
@@ -203,6 +234,10 @@ SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& 
   }
   const Eigen::VectorXd Dx = distance_quantiles(pose, pose.geodesic->distance({vertex}), o.quantiles);
   return {vertex, relative_error(Dx, Ds), "descriptor"};
+}
+
+SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose, const MapSourceOptions& o) {
+  return SourceMapper(ref, source, o).map(pose);
 }
 
 AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {

@@ -32,9 +32,26 @@ double mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds, cons
   return s;
 }
 
-ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const std::vector<Extremity>& ref_ext,
-                                 const PoseGeometry& pose, int pose_source, const HarmonicFieldOptions& options,
-                                 double max_mismatch, const std::string& pose_name, int quantiles) {
+ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
+                                           const std::vector<Extremity>& extremities, int quantiles) {
+  ReferenceExtremities r;
+  r.geometry = &ref;
+  r.extremities = extremities;
+  for (const auto& e : extremities) {
+    r.distance.push_back(ref.geodesic->distance({e.vertex}));
+    r.descriptor.push_back(distance_quantiles(ref, r.distance.back(), quantiles));
+  }
+  r.from_source = ref.geodesic->distance({ref_source});
+  return r;
+}
+
+ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
+                                 const HarmonicFieldOptions& options, double max_mismatch,
+                                 const std::string& pose_name, int quantiles) {
+  const PoseGeometry& ref = *reference.geometry;
+  const std::vector<Extremity>& ref_ext = reference.extremities;
+  const std::vector<Eigen::VectorXd>& ref_d = reference.distance;
+  const std::vector<Eigen::VectorXd>& ref_q = reference.descriptor;
   // Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to
   // a tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is
   // depends on the pose and the triangulation (measured: a remeshed cat pose and a coarse Fox frame lost one
@@ -57,11 +74,7 @@ ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const 
     throw InvalidInput(msg.str());
   }
   const double sr = std::sqrt(ref.area), sp = std::sqrt(pose.area);
-  std::vector<Eigen::VectorXd> ref_d(nr), ref_q(nr), pose_d(nc), pose_q(nc);
-  for (int i = 0; i < nr; ++i) {
-    ref_d[i] = ref.geodesic->distance({ref_ext[i].vertex});
-    ref_q[i] = distance_quantiles(ref, ref_d[i], quantiles);
-  }
+  std::vector<Eigen::VectorXd> pose_d(nc), pose_q(nc);
   for (int j = 0; j < nc; ++j) {
     pose_d[j] = pose.geodesic->distance({cand[j].vertex});
     pose_q[j] = distance_quantiles(pose, pose_d[j], quantiles);
@@ -90,7 +103,7 @@ ExtremityMatch match_extremities(const PoseGeometry& ref, int ref_source, const 
   // Mirror pairs: symmetry groups of exactly two extremities.
   std::map<int, std::vector<int>> groups;
   for (int i = 0; i < nr; ++i) groups[ref_ext[i].symmetry_group].push_back(i);
-  const Eigen::VectorXd ref_s = ref.geodesic->distance({ref_source});
+  const Eigen::VectorXd& ref_s = reference.from_source;
   const Eigen::VectorXd pose_s = pose.geodesic->distance({pose_source});
   for (const auto& [g, members] : groups) {
     if (members.size() != 2) continue;

@@ -141,6 +141,22 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   EXPECT_NEAR(a[0].peer.score.cd_j2j, 0.0, 1e-12);
   EXPECT_NEAR(a[0].peer.score.precision, 1.0, 1e-12);
   EXPECT_NEAR(a[0].peer.score.recall, 1.0, 1e-12);
+  // The row's score is the truth of each pose against that pose's joints (recomputed here independently).
+  std::vector<const Mesh*> ptr;
+  for (const auto& m : d.poses) ptr.push_back(&m);
+  const ExtractResult x = extract_skeleton(ptr, d.source_vertex, o.extract);
+  std::vector<int> parent;
+  for (const auto& j : x.joints) parent.push_back(j.parent);
+  std::vector<Skeleton> pred;
+  std::vector<double> diag;
+  for (size_t k = 0; k < d.poses.size(); ++k)
+    pred.push_back(skeleton_from_parents(x.positions[k], parent)), diag.push_back(d.poses[k].bbox_diagonal());
+  const SkeletonScore expected = score_skeletons(pred, d.truth, diag, o.tolerance);
+  ASSERT_TRUE(a[0].given.scored);
+  EXPECT_NEAR(a[0].given.score.cd_j2j, expected.cd_j2j, 1e-12);
+  EXPECT_NEAR(a[0].given.score.cd_b2b, expected.cd_b2b, 1e-12);
+  EXPECT_NEAR(a[0].given.score.recall, expected.recall, 1e-12);
+  EXPECT_EQ(a[0].given.joints, static_cast<int>(x.joints.size()));
   // The "remeshed" poses are the given ones here: the two extractions agree exactly.
   ASSERT_TRUE(a[0].remeshed.ran);
   EXPECT_NEAR(a[0].invariance_cd_j2j, 0.0, 1e-9);

@@ -15,15 +15,7 @@
 namespace hskel {
 namespace {
 
-const SyntheticFigure& figure() {
-  static const SyntheticFigure fig = [] {
-    SyntheticFigureOptions o;
-    o.num_poses = 3;
-    o.cell_size = 0.035;
-    return synthetic_figure(o);
-  }();
-  return fig;
-}
+const SyntheticFigure& figure() { return test::cached_synthetic_figure(3, 0.035); }
 
 TEST(HarmonicField, PoissonExtremaLandOnLimbTips) {
   const SyntheticFigure& fig = figure();

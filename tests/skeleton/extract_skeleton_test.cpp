@@ -15,11 +15,7 @@ namespace hskel {
 namespace {
 
 SyntheticFigure make_figure(double cell, int poses, unsigned seed) {
-  SyntheticFigureOptions o;
-  o.num_poses = poses;
-  o.cell_size = cell;
-  o.seed = seed;
-  return synthetic_figure(o);
+  return test::cached_synthetic_figure(poses, cell, seed);
 }
 
 // Truth joints of pose k plus the end of every limb's last bone (a rig's end joints).
@@ -154,6 +150,30 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   ExtractOptions o;
   o.reference = 5;
   EXPECT_THROW(extract_skeleton(two, 0, o), InvalidInput);
+}
+
+// No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
+// recorded as "automatic"; the other poses get it mapped as usual.
+TEST(ExtractSkeleton, AutomaticSourceWhenNoneGiven) {
+  const ExtractionRun& run = default_run();
+  const std::vector<const Mesh*> two{&run.fig.poses[0].mesh, &run.fig.poses[1].mesh};
+  ExtractOptions o;
+  o.refine = false;
+  std::string said;
+  Reporter rep;
+  rep.on_log = [&](LogLevel, const std::string& m) {
+    if (m.rfind("no source given", 0) == 0) said = m;
+  };
+  const ExtractResult r = extract_skeleton(two, -1, o, rep);
+  EXPECT_FALSE(r.source_choice.empty());
+  EXPECT_NE(said.find(r.source_choice), std::string::npos);
+  EXPECT_EQ(r.poses[0].source_method, "automatic");
+  const SyntheticPose& p0 = run.fig.poses[0];
+  const double err = (p0.mesh.V().row(r.poses[0].source_vertex) - p0.tips.row(0)).norm() / p0.mesh.bbox_diagonal();
+  EXPECT_LT(err, 0.05) << r.source_choice;
+  const SyntheticPose& p1 = run.fig.poses[1];
+  const double err1 = (p1.mesh.V().row(r.poses[1].source_vertex) - p1.tips.row(0)).norm() / p1.mesh.bbox_diagonal();
+  EXPECT_LT(err1, 0.07);  // mapped onto the head of pose 1 (a hand or foot is 0.3+ away)
 }
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {

@@ -115,6 +115,10 @@ struct WeldedSkin {
 WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions& options = {},
                           const Reporter& reporter = silent_reporter());
 
+// A posed frame on the welded rest mesh's connectivity: vertex v at frame.vertices(source_vertex[v]). Throws
+// InvalidInput when the frame does not belong to the skin.
+Mesh posed_mesh(const WeldedSkin& welded, const PosedFrame& frame);
+
 // Writes DIR/pose_00.obj, pose_01.obj, ... (the frames' vertices through the rest mesh's weld, so every
 // file has the same vertex count and order) and DIR/skeleton_truth.json:
 //   {"format":"hskel-gltf-truth","version":1,"source":FILE,"animation":NAME,

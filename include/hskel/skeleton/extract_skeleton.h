@@ -113,13 +113,15 @@ struct ExtractResult {
   };
   std::vector<std::vector<ProfileSample>> branch_profile;
   std::vector<PoseReport> poses;
+  std::string source_choice;                        // why the source was chosen, when it was chosen automatically
   std::vector<ReebGraph> reeb;                      // per pose
   std::vector<Eigen::VectorXd> f;                   // per pose harmonic function
   FitJointsResult fit;
   ExtractTimings timings;
 };
 
-// poses: N >= 2 meshes of one character; source_vertex: on poses[options.reference]. Throws InvalidInput
+// poses: N >= 2 meshes of one character; source_vertex: on poses[options.reference], or -1 to choose one
+// automatically (choose_source; the reason is in source_choice and reported as an info line). Throws InvalidInput
 // (bad options, fewer than 2 poses, a pose whose extremities cannot be matched: the message names the
 // pose), SolverFailure.
 ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex,

@@ -5,13 +5,15 @@
 //   tips         persistent maxima of the centricity c(x) = mean geodesic distance from x to a few
 //                farthest-point samples (protrusion tips: nose, feet, tail ...);
 //   descriptor   of a point x: area-weighted quantiles of the geodesic distance from x, over sqrt(area);
-//   match        a source within tip_snap of a reference tip maps to the pose tip with that tip's descriptor;
-//                otherwise the source's descriptor is matched against the pose's tips, then refined by trilateration:
-//                the pose vertex near that tip whose geodesic distances to the pose's tips best reproduce
-//                the reference source's distances to the matching reference tips.
+//   tip match    reference tips matched one-to-one to the pose's tips by their mutual geodesic distances, their
+//                descriptors and their bulk (area near the tip);
+//   source       trilaterated: the pose vertex whose geodesic distances to the matched far tips (feet, tail)
+//                best reproduce the reference source's (trimmed least squares); a source on a tip (the nose)
+//                then snaps to the pose tip within 2 x tip_snap of that vertex.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,7 +40,20 @@ struct SourceMatch {
 // Protrusion tips of a pose (highest centricity first).
 std::vector<int> surface_tips(const PoseGeometry& g, const MapSourceOptions& options = {});
 
-// The reference source `source` mapped onto `pose`. Throws InvalidInput when the pose has no tip.
+// Maps one reference source onto any number of poses; the reference's tips and distances are computed once
+// (on the first pose that needs them). Throws InvalidInput for invalid options or a source out of range;
+// map() throws InvalidInput when a pose has no tip. map() may be called concurrently.
+class SourceMapper {
+ public:
+  SourceMapper(const PoseGeometry& reference, int source, const MapSourceOptions& options = {});
+  SourceMatch map(const PoseGeometry& pose) const;
+
+ private:
+  struct Reference;
+  std::shared_ptr<Reference> ref_;
+};
+
+// The reference source `source` mapped onto `pose` (one SourceMapper query). Throws as SourceMapper.
 SourceMatch map_source(const PoseGeometry& reference, int source, const PoseGeometry& pose,
                        const MapSourceOptions& options = {});
 

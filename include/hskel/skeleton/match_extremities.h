@@ -2,7 +2,7 @@
 // that the same boundary constraints are applied to every pose.
 //
 // Candidates are the persistent maxima of the pose's own Poisson field (at half the reference's persistence
-// threshold, so a weaker bump in one pose is not lost). Cost of pairing reference extremity i with candidate j:
+// threshold, so a weaker bump in one pose is not lost; lower, down to a tenth, while there are too few). Cost of pairing reference extremity i with candidate j:
 //   |g_j / sqrt(A_k) - g_i / sqrt(A_0)| / (g_i / sqrt(A_0))   (geodesic distance to the source, scale-free)
 // + |D_j - D_i| / |D_i|                                        (geodesic distance quantiles from the point)
 // minimised by an assignment. Both terms are isometry-invariant, so a matched pair is the same limb tip;
@@ -29,11 +29,21 @@ struct ExtremityMatch {
 double mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& from_source, const Eigen::VectorXd& from_a,
                           const Eigen::VectorXd& from_b, double radius);
 
+// The reference's side of the matching, the same for every pose: computed once.
+struct ReferenceExtremities {
+  const PoseGeometry* geometry = nullptr;  // not owned
+  std::vector<Extremity> extremities;
+  std::vector<Eigen::VectorXd> distance;    // per extremity, geodesic distance field from it
+  std::vector<Eigen::VectorXd> descriptor;  // its distance_quantiles
+  Eigen::VectorXd from_source;              // geodesic distance from the reference's source
+};
+ReferenceExtremities reference_extremities(const PoseGeometry& reference, int reference_source,
+                                           const std::vector<Extremity>& extremities, int quantiles = 24);
+
 // Throws InvalidInput naming `pose_name` when the pose has fewer candidate extremities than the reference, or
 // a pair's cost exceeds max_mismatch (different characters, a merged limb).
-ExtremityMatch match_extremities(const PoseGeometry& reference, int reference_source,
-                                 const std::vector<Extremity>& reference_extremities, const PoseGeometry& pose,
-                                 int pose_source, const HarmonicFieldOptions& options, double max_mismatch,
+ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
+                                 const HarmonicFieldOptions& options, double max_mismatch,
                                  const std::string& pose_name, int quantiles = 24);
 
 }  // namespace hskel
