@@ -78,8 +78,10 @@ if(HSKEL_BUILD_TESTS)
     list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/(remesh|peer)/.*")
   endif()
   add_executable(hskel_tests ${HSKEL_TEST_SOURCES} tests/test_support.cpp)
-  target_include_directories(hskel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_link_libraries(hskel_tests PRIVATE hskel GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  # tests/ for the fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
+  # skeleton/fit_joints_costs.h).
+  target_include_directories(hskel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(hskel_tests PRIVATE hskel GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json Ceres::ceres
                         hskel_warnings)
   if(HSKEL_HAVE_CGAL)
     target_link_libraries(hskel_tests PRIVATE hskel_cgal)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "fit_joints_costs.h"
 #include "hskel/core/error.h"
 
 namespace hskel {
@@ -44,75 +45,6 @@ Layout make_layout(const std::vector<int>& parent) {
   }
   return l;
 }
-
-// Position of a joint: root + sum over the first n bones of its path of length * direction.
-template <typename T>
-void forward(const T* root, T const* const* dirs, T const* const* lens, int n, T* out) {
-  for (int d = 0; d < 3; ++d) out[d] = root[d];
-  for (int s = 0; s < n; ++s)
-    for (int d = 0; d < 3; ++d) out[d] += lens[s][0] * dirs[s][d];
-}
-
-template <typename T>
-T point_segment_distance(const T* a, const T* b, const Eigen::Vector3d& p) {
-  T ab[3], ap[3];
-  T ab2 = T(0), t = T(0);
-  for (int d = 0; d < 3; ++d) {
-    ab[d] = b[d] - a[d];
-    ap[d] = T(p[d]) - a[d];
-    ab2 += ab[d] * ab[d];
-    t += ab[d] * ap[d];
-  }
-  t = ab2 > T(1e-30) ? t / ab2 : T(0);
-  if (t < T(0)) t = T(0);
-  if (t > T(1)) t = T(1);
-  T s = T(1e-30);
-  for (int d = 0; d < 3; ++d) {
-    const T r = ap[d] - t * ab[d];
-    s += r * r;
-  }
-  return sqrt(s);
-}
-
-// Residual: (mean distance of the curve to its bone in pose k) - (the same in pose 0). With P bones on the
-// path from the root to the bone's child joint, the blocks are
-//   [root_0, dir_0 x P, root_k, dir_k x P, length x P]   (lengths are shared by the poses).
-struct CurveDistanceChange {
-  int path_len;
-  Eigen::MatrixX3d p0, pk;
-
-  template <typename T>
-  T mean_distance(const T* root, T const* const* dirs, T const* const* lens, const Eigen::MatrixX3d& pts) const {
-    T a[3], b[3];
-    forward(root, dirs, lens, path_len - 1, a);
-    forward(root, dirs, lens, path_len, b);
-    T s = T(0);
-    for (int i = 0; i < pts.rows(); ++i) s += point_segment_distance(a, b, Eigen::Vector3d(pts.row(i)));
-    return s / T(std::max<Eigen::Index>(1, pts.rows()));
-  }
-
-  template <typename T>
-  bool operator()(T const* const* params, T* residual) const {
-    const int P = path_len;
-    T const* const* lens = params + 2 * P + 2;
-    residual[0] = mean_distance(params[P + 1], params + P + 2, lens, pk) - mean_distance(params[0], params + 1, lens, p0);
-    return true;
-  }
-};
-
-// sqrt(lambda) (J_j^k - Jhat_j^k); blocks [root, dir x P, length x P].
-struct StayNearInitial {
-  int path_len;
-  Eigen::Vector3d target;
-  double weight;
-  template <typename T>
-  bool operator()(T const* const* params, T* residual) const {
-    T j[3];
-    forward(params[0], params + 1, params + 1 + path_len, path_len, j);
-    for (int d = 0; d < 3; ++d) residual[d] = T(weight) * (j[d] - T(target[d]));
-    return true;
-  }
-};
 
 Eigen::MatrixX3d subsample(const Eigen::MatrixX3d& p, int max_points) {
   if (p.rows() <= max_points) return p;
@@ -163,20 +95,13 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
   for (int k = 0; k < np; ++k) root[k] = input.initial[k].row(L.root).transpose();
 
   ceres::Problem problem;
-  // Blocks [root_k, dir_k along the path] and the shared lengths along the path, with their sizes.
-  auto add_pose_blocks = [&](int k, int joint, std::vector<double*>& blocks, std::vector<int>& sizes) {
+  // Blocks [root_k, dir_k along the path] and the shared lengths along the path.
+  auto add_pose_blocks = [&](int k, int joint, std::vector<double*>& blocks) {
     blocks.push_back(root[k].data());
-    sizes.push_back(3);
-    for (int s : L.path[joint]) {
-      blocks.push_back(dir[k][s].data());
-      sizes.push_back(3);
-    }
+    for (int s : L.path[joint]) blocks.push_back(dir[k][s].data());
   };
-  auto add_length_blocks = [&](int joint, std::vector<double*>& blocks, std::vector<int>& sizes) {
-    for (int s : L.path[joint]) {
-      blocks.push_back(&length[s]);
-      sizes.push_back(1);
-    }
+  auto add_length_blocks = [&](int joint, std::vector<double*>& blocks) {
+    for (int s : L.path[joint]) blocks.push_back(&length[s]);
   };
   // Isocurve terms, at most max_curves_per_bone per bone, evenly spread.
   std::vector<int> per_bone(nj, 0), seen(nj, 0);
@@ -197,31 +122,23 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
     for (int k = 1; k < np; ++k) {
       Eigen::MatrixX3d pk = subsample(c.points[k], options.max_points_per_curve);
       if (pk.rows() == 0) continue;
-      auto* cost = new ceres::DynamicAutoDiffCostFunction<CurveDistanceChange, 8>(
-          new CurveDistanceChange{path_len, p0, std::move(pk)});
       std::vector<double*> blocks;
-      std::vector<int> sizes;
-      add_pose_blocks(0, c.bone, blocks, sizes);
-      add_pose_blocks(k, c.bone, blocks, sizes);
-      add_length_blocks(c.bone, blocks, sizes);
-      for (int sz : sizes) cost->AddParameterBlock(sz);
-      cost->SetNumResiduals(1);
-      problem.AddResidualBlock(cost, nullptr, blocks);
+      add_pose_blocks(0, c.bone, blocks);
+      add_pose_blocks(k, c.bone, blocks);
+      add_length_blocks(c.bone, blocks);
+      problem.AddResidualBlock(new detail::CurveDistanceChange(path_len, p0, std::move(pk)), nullptr, blocks);
     }
   }
   // Prior terms.
   const double w = std::sqrt(options.lambda);
   for (int k = 0; k < np; ++k)
     for (int j = 0; j < nj; ++j) {
-      auto* cost = new ceres::DynamicAutoDiffCostFunction<StayNearInitial, 8>(
-          new StayNearInitial{static_cast<int>(L.path[j].size()), input.initial[k].row(j).transpose(), w});
       std::vector<double*> blocks;
-      std::vector<int> sizes;
-      add_pose_blocks(k, j, blocks, sizes);
-      add_length_blocks(j, blocks, sizes);
-      for (int sz : sizes) cost->AddParameterBlock(sz);
-      cost->SetNumResiduals(3);
-      problem.AddResidualBlock(cost, nullptr, blocks);
+      add_pose_blocks(k, j, blocks);
+      add_length_blocks(j, blocks);
+      problem.AddResidualBlock(
+          new detail::StayNearInitial(static_cast<int>(L.path[j].size()), input.initial[k].row(j).transpose(), w), nullptr,
+          blocks);
     }
   for (int k = 0; k < np; ++k)
     for (int j = 0; j < nj; ++j)

@@ -1,9 +1,12 @@
 #include "hskel/skeleton/fit_joints.h"
 
+#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <random>
+
+#include "skeleton/fit_joints_costs.h"
 
 #include "hskel/core/error.h"
 
@@ -77,6 +80,48 @@ TEST(FitJoints, ExactInputStaysPut) {
   const Arm arm = make_arm(3, 0.0, 1);
   const FitJointsResult r = fit_joints(arm.input);
   for (size_t k = 0; k < arm.truth.size(); ++k) EXPECT_LT((r.joints[k] - arm.truth[k]).norm(), 1e-6);
+}
+
+// The analytic Jacobians of the stage-7 costs against central numeric differences (Ceres' GradientChecker), at
+// random parameters of a bone 3 deep in the tree.
+TEST(FitJoints, AnalyticJacobiansMatchNumericDifferences) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int P = 3;
+  auto random_points = [&](int n) {
+    Eigen::MatrixX3d pts(n, 3);
+    for (int i = 0; i < n; ++i) pts.row(i) << 0.5 + u(rng), 0.4 * u(rng), 0.4 * u(rng) + 1.2;
+    return pts;
+  };
+  std::vector<std::vector<double>> storage;
+  auto add_vec3 = [&]() {
+    Eigen::Vector3d v(u(rng), u(rng), u(rng));
+    v.normalize();
+    storage.push_back({v.x(), v.y(), v.z()});
+  };
+  for (int pose = 0; pose < 2; ++pose) {
+    storage.push_back({u(rng), u(rng), u(rng)});  // root
+    for (int s = 0; s < P; ++s) add_vec3();
+  }
+  for (int s = 0; s < P; ++s) storage.push_back({0.5 + 0.3 * std::abs(u(rng))});
+  std::vector<double*> params;
+  for (auto& b : storage) params.push_back(b.data());
+
+  const detail::CurveDistanceChange curve(P, random_points(10), random_points(10));
+  ceres::NumericDiffOptions nd;
+  // Small first step: the distance to a segment has kinks where the closest point reaches an end.
+  nd.ridders_relative_initial_step_size = 1e-5;
+  const std::vector<const ceres::Manifold*>* ambient = nullptr;  // Jacobians in the ambient coordinates
+  ceres::GradientChecker curve_check(&curve, ambient, nd);
+  ceres::GradientChecker::ProbeResults result;
+  EXPECT_TRUE(curve_check.Probe(params.data(), 1e-6, &result)) << result.error_log;
+
+  // StayNearInitial takes [root, dir x P, length x P]: pose 1's root and directions, then the lengths.
+  std::vector<double*> near{params.begin() + P + 1, params.begin() + 2 * P + 2};
+  near.insert(near.end(), params.begin() + 2 * P + 2, params.end());
+  const detail::StayNearInitial prior(P, Eigen::Vector3d(0.3, -0.2, 0.9), 0.7);
+  ceres::GradientChecker prior_check(&prior, ambient, nd);
+  EXPECT_TRUE(prior_check.Probe(near.data(), 1e-6, &result)) << result.error_log;
 }
 
 TEST(FitJoints, InvalidTreesThrow) {
