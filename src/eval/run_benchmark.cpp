@@ -136,20 +136,22 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
           const double base = 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * target_faces));
           poses.push_back(hooks.remesh(m, base * (1.0 + options.edge_jitter * unit_jitter(rng))));
         }
+        row.remesh_seconds = seconds_since(t0);
+      } catch (const Error& e) {
+        row.remeshed.error = std::string("remeshing failed: ") + e.what();
+      }
+      if (row.remeshed.error.empty()) {
         if (!options.remeshed_dir.empty()) {
           std::filesystem::create_directories(options.remeshed_dir);
           for (size_t k = 0; k < poses.size(); ++k)
             write_mesh((std::filesystem::path(options.remeshed_dir) / (d.name + "_" + std::to_string(k) + ".obj")).string(),
                        poses[k]);
         }
-        row.remesh_seconds = seconds_since(t0);
         int source = -1;
         if (d.source_vertex >= 0)
           source = ClosestPointQuery(poses[options.extract.reference])
                        .nearest_vertex(ref.V().row(d.source_vertex).transpose());
         row.remeshed = extract_run(poses, source, d.truth, options, reporter, &remeshed);
-      } catch (const Error& e) {
-        row.remeshed.error = std::string("remeshing failed: ") + e.what();
       }
       reporter.info(d.name + ": remeshed to " + std::to_string(static_cast<int>(row.remeshed.faces)) +
                     " faces/pose: " +

@@ -91,7 +91,8 @@ struct BenchmarkRow {
 
 // Runs the protocol on every data set, in order. A set whose extraction throws keeps its row with the error
 // message (the run goes on with the next set). Progress: stage "benchmark", one step per set. Throws
-// InvalidInput for invalid options or a data set with fewer than two poses or a truth of the wrong size.
+// InvalidInput for invalid options or a data set with fewer than two poses or a truth of the wrong size, IoError
+// when remeshed_dir is set and a pose cannot be written there.
 std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& datasets, const BenchmarkHooks& hooks,
                                         const BenchmarkOptions& options = {},
                                         const Reporter& reporter = silent_reporter());
