@@ -215,6 +215,17 @@ int main(int argc, char** argv) {
   extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
                       "Descriptor difference below which symmetric limbs share their joints")
       ->capture_default_str();
+  bool x_no_limb_sections = false;
+  extract->add_flag("--no-limb-sections", x_no_limb_sections,
+                    "Limbs by the isocurves of f (the paper) instead of sections by distance from their tip");
+  extract->add_option("--limb-section-step", x_opts.limb_section_step, "Spacing of limb sections / sqrt(area)")
+      ->capture_default_str();
+  extract->add_option("--limb-growth", x_opts.limb_growth,
+                      "Limb sections go past the split saddle while their radius grows by less than this")
+      ->capture_default_str();
+  extract->add_option("--junction-merge", x_opts.junction_merge,
+                      "Junctions closer than this many body radii are one joint")
+      ->capture_default_str();
   extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
       ->capture_default_str();
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
@@ -324,6 +335,7 @@ int main(int argc, char** argv) {
       print_harmonic_summary(mesh, r);
     } else if (extract->parsed()) {
       if (x_no_refine) x_opts.refine = false;
+      if (x_no_limb_sections) x_opts.limb_sections = false;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<hskel::Mesh> meshes;
       for (const auto& f : x_in) meshes.push_back(hskel::read_mesh(f, {}, reporter));

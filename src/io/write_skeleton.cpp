@@ -120,6 +120,10 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                   {"articulation_scale_degrees", o.articulation_scale_degrees},
                   {"angle_threshold_degrees", o.angle_threshold_degrees},
                   {"mirror_tolerance", o.mirror_tolerance},
+                  {"limb_sections", o.limb_sections},
+                  {"limb_section_step", o.limb_section_step},
+                  {"limb_growth", o.limb_growth},
+                  {"junction_merge", o.junction_merge},
                   {"lambda", o.fit.lambda},
                   {"max_extremity_mismatch", o.max_extremity_mismatch}};
   std::ofstream out(path);

@@ -12,6 +12,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/core/parallel_for.h"
+#include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/skeleton/skeleton_tree.h"
@@ -24,16 +25,23 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 std::string pose_name(int k) { return "pose " + std::to_string(k); }
 
-// One corresponding isocurve along a canonical branch: the Reeb node in every pose.
+// One corresponding isocurve along a canonical branch, in every pose: an isocurve of f (a Reeb node) or a limb
+// section (limb_sections.h).
 struct Correspondence {
-  int uniform_index = -1;   // of the reference's curve
-  std::vector<int> node;    // per pose
+  int uniform_index = -1;              // the reference curve's uniform level; for limb sections, an index
+                                       // increasing towards the tip shared by mirror twins
+  double value = 0.0;                  // f on the reference's curve (its isovalue, or its mean along a section)
+  std::vector<const Isocurve*> curve;  // per pose
 };
 
 const Isocurve& curve_of(const ReebGraph& g, int node) {
   const ReebNode& n = g.nodes[node];
   return g.levels[n.level].curves[n.curve];
 }
+
+// Indices of limb sections: kLimbSectionIndex - j for the section j steps from the tip, so that they increase
+// towards the tip like uniform levels and mirror twins share them.
+constexpr int kLimbSectionIndex = 1 << 20;
 
 double mean_H(const Isocurve& c) { return c.length > 0.0 ? c.integral_H / c.length : 0.0; }
 
@@ -105,6 +113,7 @@ struct JointSpec {
 struct Axis {
   Eigen::Vector3d point = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::UnitX();
   bool valid = false;
+  double radius = 0.0;  // mean local radius (length / 2 pi) of the isocurves it was fit to
 };
 
 Axis fit_axis(const std::vector<Eigen::Vector3d>& pts) {
@@ -159,6 +168,9 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
   if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
+  if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
+    return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
+  if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -320,8 +332,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (const auto& [u, node0] : un[R]) {
       Correspondence c;
       c.uniform_index = u;
-      c.node.assign(N, -1);
-      c.node[R] = node0;
+      c.value = res.reeb[R].nodes[node0].value;
+      c.curve.assign(N, nullptr);
+      c.curve[R] = &curve_of(res.reeb[R], node0);
       const double K0 = curve_of(res.reeb[R], node0).integral_K;
       bool complete = true;
       for (int k = 0; k < N && complete; ++k) {
@@ -332,12 +345,101 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           if (it == un[k].end()) continue;
           // Prefer the same level; move only when ∫K dl matches clearly better.
           const double d = std::abs(curve_of(res.reeb[k], it->second).integral_K - K0) * (1.0 + 0.1 * std::abs(w));
-          if (d < best) best = d, c.node[k] = it->second;
+          if (d < best) best = d, c.curve[k] = &curve_of(res.reeb[k], it->second);
         }
-        complete = c.node[k] >= 0;
+        complete = c.curve[k] != nullptr;
       }
       if (complete) corr[b].push_back(std::move(c));
     }
+  }
+
+  // 5b. Leaf branches: limb sections (limb_sections.h) replace the isocurves of f, from the farthest point of
+  // the branch's first isocurve from the tip (the split saddle, where the limb meets the body) to the tip's cap
+  // (the first section pi/2 local radii from the tip: a hemispherical cap's rim, around the centre of the
+  // tip's sphere, where a bone ends), at the same distances in every pose.
+  std::vector<std::vector<std::vector<Isocurve>>> sections(NB);  // [branch][pose][j]; corr points into it
+  std::vector<bool> limb(NB, false);                               // the branch uses limb sections
+  if (options.limb_sections) {
+    const double step = options.limb_section_step * std::sqrt(geo[R].area);
+    std::vector<int> limbs;
+    for (int b = 0; b < NB; ++b)
+      if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0 && !corr[b].empty()) limbs.push_back(b);
+    std::vector<std::vector<int>> reach(NB, std::vector<int>(N, 0));  // sections up to the saddle, per pose
+    for (int b : limbs) sections[b].resize(N);
+    parallel_for(N, options.threads, [&](int k) {
+      for (int b : limbs) {
+        const int e = keep[b][0];
+        // Poses sharing the reference's connectivity take its distance field: vertex i is the same point.
+        Eigen::VectorXd own;
+        const Eigen::VectorXd* d = &ref_ext.distance[e];
+        if (k != R && !shares_connectivity[k]) {
+          own = geo[k].geodesic->distance({res.poses[k].extremity_vertices[e]});
+          d = &own;
+        }
+        // Beyond the saddle while the limb stays a limb: sections within limb_growth of the saddle's radius.
+        const double saddle = field_on_curve(*poses[k], *d, *corr[b][0].curve[k]).max;
+        const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
+        std::vector<Isocurve> sec = limb_sections(*poses[k], *d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
+                                                  geo[k].ops.gaussian_curvature);
+        auto radius = [&](int j) {  // mean over +-2 sections
+          double sum = 0.0;
+          int n = 0;
+          for (int i = std::max(0, j - 2); i <= std::min(static_cast<int>(sec.size()) - 1, j + 2); ++i)
+            sum += sec[i].length, ++n;
+          return n > 0 ? sum / n / (2.0 * M_PI) : 0.0;
+        };
+        int end = std::min(at_saddle, static_cast<int>(sec.size()));
+        const double r0 = radius(end - 1);
+        while (end < static_cast<int>(sec.size()) && sec[end].length > 0.0 &&
+               radius(end) <= (1.0 + options.limb_growth) * r0)
+          ++end;
+        sec.resize(end);
+        reach[b][k] = end;
+        sections[b][k] = std::move(sec);
+      }
+    });
+    for (int b : limbs) {
+      int count = *std::min_element(reach[b].begin(), reach[b].end());
+      for (int k = 0; k < N; ++k)
+        for (int j = 0; j < count; ++j)
+          if (!(sections[b][k][j].length > 0.0)) count = j;
+      const int cap = std::min(count, cap_section(sections[b][R], step));
+      if (count - cap < 3) {
+        reporter.debug("branch " + std::to_string(b) + ": too short for limb sections, isocurves of f kept");
+        continue;
+      }
+      std::vector<Correspondence> cs;
+      for (int j = count - 1; j >= cap; --j) {
+        Correspondence c;
+        c.uniform_index = kLimbSectionIndex - j;
+        c.value = field_on_curve(ref_mesh, res.f[R], sections[b][R][j]).mean;
+        for (int k = 0; k < N; ++k) c.curve.push_back(&sections[b][k][j]);
+        cs.push_back(std::move(c));
+      }
+      reporter.debug("branch " + std::to_string(b) + ": " + std::to_string(cs.size()) +
+                     " limb sections replace " + std::to_string(corr[b].size()) + " isocurves of f");
+      corr[b] = std::move(cs);
+      limb[b] = true;
+    }
+  }
+
+  // The root joint, with limb sections: at the centre of the source's cap, as the tips (limb_sections.h).
+  std::vector<Eigen::Vector3d> source_cap;
+  if (options.limb_sections) {
+    const double step = options.limb_section_step * std::sqrt(geo[R].area);
+    std::vector<std::vector<Isocurve>> sec(N);
+    parallel_for(N, options.threads, [&](int k) {
+      const Eigen::VectorXd d = k == R || shares_connectivity[k]
+                                    ? ref_ext.from_source
+                                    : geo[k].geodesic->distance({res.poses[k].source_vertex});
+      // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
+      sec[k] = limb_sections(*poses[k], d, step, static_cast<int>(0.1 / options.limb_section_step));
+    });
+    const int cap = cap_section(sec[R], step);
+    bool ok = cap < static_cast<int>(sec[R].size());
+    for (int k = 0; k < N && ok; ++k) ok = sec[k][cap].length > 0.0;
+    if (ok)
+      for (int k = 0; k < N; ++k) source_cap.push_back(sec[k][cap].center);
   }
 
   // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
@@ -350,16 +452,16 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     std::vector<double> D(T, 0.0), A(T, 0.0), radius(T, 0.0);
     arc[b].assign(T, 0.0);
     for (int t = 0; t < T; ++t) {
-      const Isocurve& c0 = curve_of(res.reeb[R], corr[b][t].node[R]);
+      const Isocurve& c0 = *corr[b][t].curve[R];
       radius[t] = c0.length / (2.0 * M_PI) / unit;
       if (t > 0)
-        arc[b][t] = arc[b][t - 1] + (c0.center - curve_of(res.reeb[R], corr[b][t - 1].node[R]).center).norm() / unit;
+        arc[b][t] = arc[b][t - 1] + (c0.center - corr[b][t - 1].curve[R]->center).norm() / unit;
       const double h0 = mean_H(c0);
       for (int k = 0; k < N; ++k)
-        if (k != R) D[t] = std::max(D[t], std::abs(mean_H(curve_of(res.reeb[k], corr[b][t].node[k])) - h0));
+        if (k != R) D[t] = std::max(D[t], std::abs(mean_H(*corr[b][t].curve[k]) - h0));
     }
     // Articulation change at t: windows of articulation_window local radii before and after t.
-    auto centre = [&](int k, int u) { return curve_of(res.reeb[k], corr[b][u].node[k]).center; };
+    auto centre = [&](int k, int u) { return corr[b][u].curve[k]->center; };
     for (int t = 0; t < T; ++t) {
       const double w = options.articulation_window * radius[t];
       int lo = t, hi = t;
@@ -393,8 +495,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   res.branch_profile.resize(NB);
   for (int b = 0; b < NB; ++b)
     for (size_t t = 0; t < corr[b].size(); ++t)
-      res.branch_profile[b].push_back({res.reeb[R].nodes[corr[b][t].node[R]].value, arc[b][t], Dsm[b][t], Asm[b][t],
-                                       score[b][t], curve_of(res.reeb[R], corr[b][t].node[R]).center});
+      res.branch_profile[b].push_back({corr[b][t].value, arc[b][t], Dsm[b][t], Asm[b][t],
+                                       score[b][t], corr[b][t].curve[R]->center});
   // Symmetric leaf branches share their joints: their extremities share a symmetry group (equal geodesic
   // distance to the source) AND are mirror twins, with near-equal geodesic-distance descriptors on the reference.
   // The distance to the source alone groups a horse's tail with its hind legs (2.17 vs 2.15-2.16), and legs'
@@ -462,15 +564,41 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         if (!corr[m].empty()) candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
   }
 
+  // Junctions a short inner branch apart are one junction (a pelvis where the tail and the legs split off at
+  // slightly different values of f): the short branch is collapsed into its parent's end.
+  std::vector<bool> collapsed(NB, false);
+  for (int b = 0; b < NB; ++b) {
+    const int p = trees[R].branches[b].parent;
+    const bool leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
+                                   [&](const SkeletonBranch& c) { return c.parent == b; });
+    if (p < 0 || leaf || corr[p].empty()) continue;
+    const auto& nodes = trees[R].branches[b].nodes;
+    const double length = (node_position(res.reeb[R], nodes.front()) - node_position(res.reeb[R], nodes.back())).norm();
+    const double radius = corr[p].back().curve[R]->length / (2.0 * M_PI);
+    collapsed[b] = length < options.junction_merge * radius;
+    if (collapsed[b])
+      reporter.debug("branch " + std::to_string(b) + " collapsed: its junctions are " + std::to_string(length) +
+                     " apart, body radius " + std::to_string(radius));
+  }
+  auto effective_parent = [&](int c) {
+    int p = trees[R].branches[c].parent;
+    while (p >= 0 && collapsed[p]) p = trees[R].branches[p].parent;
+    return p;
+  };
+
   // Joint specs: root, then per branch (parents first) its candidates and its far end.
   std::vector<JointSpec> spec;
   auto centre_at = [&](int b, int t) {
     std::vector<Eigen::Vector3d> p(N);
-    for (int k = 0; k < N; ++k) p[k] = curve_of(res.reeb[k], corr[b][t].node[k]).center;
+    for (int k = 0; k < N; ++k) p[k] = corr[b][t].curve[k]->center;
     return p;
   };
   std::vector<int> end_joint(NB, -1);
   for (int b = 0; b < NB; ++b) {
+    if (collapsed[b]) {
+      end_joint[b] = end_joint[trees[R].branches[b].parent];
+      continue;
+    }
     // A short branch (two saddles, or a saddle and a tip, a few levels apart) may hold no isocurve common
     // to every pose: its end joints then sit on its key nodes (junction, extremity or source vertex).
     auto key_positions = [&](bool far_end) {
@@ -488,7 +616,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       root.branch = b;
       root.t = 0;
       root.position = corr[b].empty() ? key_positions(false) : centre_at(b, 0);
-      root.isovalue = corr[b].empty() ? 0.0 : res.reeb[R].nodes[corr[b][0].node[R]].value;
+      if (!source_cap.empty()) root.position = source_cap;
+      root.isovalue = corr[b].empty() ? 0.0 : corr[b][0].value;
       spec.push_back(root);
       parent = 0;
     } else {
@@ -509,8 +638,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       j.t = t;
       j.parent = parent;
       j.position = centre_at(b, t);
-      j.isovalue = res.reeb[R].nodes[corr[b][t].node[R]].value;
-      j.group = sym_class[b] >= 0 ? sym_class[b] * 100000 + u : -1;
+      j.isovalue = corr[b][t].value;
+      j.group = sym_class[b] >= 0 ? sym_class[b] * (4 * kLimbSectionIndex) + u : -1;
       j.branch_root = t == 0 && trees[R].branches[b].parent >= 0 && options.branch_root_joints;
       spec.push_back(j);
       parent = static_cast<int>(spec.size()) - 1;
@@ -522,7 +651,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       end.kind = "tip";
       end.t = std::max(0, T - 1);
       end.position = T > 0 ? centre_at(b, T - 1) : key_positions(true);
-      end.isovalue = T > 0 ? res.reeb[R].nodes[corr[b][T - 1].node[R]].value
+      end.isovalue = T > 0 ? corr[b][T - 1].value
                            : res.reeb[R].nodes[trees[R].branches[b].nodes.back()].value;
     } else {
       end.kind = "junction";
@@ -543,12 +672,18 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     const int T = static_cast<int>(corr[b].size());
     if (T == 0) return Axis{};
     const int t_ref = at_end ? T - 1 : 0;
-    const double r = curve_of(res.reeb[R], corr[b][t_ref].node[R]).length / (2.0 * M_PI) / unit;
+    const double r = corr[b][t_ref].curve[R]->length / (2.0 * M_PI) / unit;
+    double radius = 0.0;
     for (int t = 0; t < T; ++t) {
       const double from_end = at_end ? arc[b][T - 1] - arc[b][t] : arc[b][t];
-      if (from_end >= 0.5 * r && from_end <= 2.5 * r) pts.push_back(curve_of(res.reeb[k], corr[b][t].node[k]).center);
+      if (from_end >= 0.5 * r && from_end <= 2.5 * r) {
+        pts.push_back(corr[b][t].curve[k]->center);
+        radius += corr[b][t].curve[k]->length / (2.0 * M_PI);
+      }
     }
-    return fit_axis(pts);
+    Axis a = fit_axis(pts);
+    a.radius = pts.empty() ? 0.0 : radius / static_cast<double>(pts.size());
+    return a;
   };
   for (auto& js : spec) {
     if (js.kind != "junction") continue;
@@ -556,7 +691,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (int k = 0; k < N; ++k) {
       std::vector<Axis> axes{stretch_axis(b, k, true)};
       for (int c = 0; c < NB; ++c)
-        if (trees[R].branches[c].parent == b) axes.push_back(stretch_axis(c, k, false));
+        if (effective_parent(c) == b) axes.push_back(stretch_axis(c, k, false));
       js.position[k] = meeting_point(axes, js.position[k], 0.1);
     }
   }
@@ -567,6 +702,14 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       const Axis ax = stretch_axis(js.branch, k, false);
       if (!ax.valid) continue;
       const Eigen::Vector3d& J = spec[jb].position[k];
+      if (limb[js.branch]) {
+        // A limb's sections reach the body's surface; the limb's root (a hip, a shoulder) lies on its axis
+        // about one limb radius further in, never past the junction.
+        const Eigen::Vector3d first = js.position[k];
+        const Eigen::Vector3d u = ax.direction.dot(J - first) >= 0.0 ? ax.direction : Eigen::Vector3d(-ax.direction);
+        js.position[k] = first + std::clamp(u.dot(J - first), 0.0, ax.radius) * u;
+        continue;
+      }
       const Eigen::Vector3d on_axis = ax.point + ax.direction * ax.direction.dot(J - ax.point);
       // Never behind the junction nor past the branch's first isocurve: between the two.
       const Eigen::Vector3d first = js.position[k];
@@ -651,7 +794,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (bone < 0 || res.joints[bone].parent < 0) continue;
       FitJointsInput::Curve c;
       c.bone = bone;
-      for (int k = 0; k < N; ++k) c.points.push_back(curve_of(res.reeb[k], corr[b][t].node[k]).points);
+      for (int k = 0; k < N; ++k) c.points.push_back(corr[b][t].curve[k]->points);
       fin.curves.push_back(std::move(c));
     }
   }

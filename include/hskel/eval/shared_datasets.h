@@ -24,8 +24,8 @@ std::vector<BenchmarkDataset> load_shared_datasets(const std::string& data_dir,
                                                    const std::vector<std::string>& names = {},
                                                    const Reporter& reporter = silent_reporter());
 
-// The synthetic figure as a data set, named "synthetic": independently meshed poses, its known joints as
-// truth, its head tip vertex as source.
+// The synthetic figure as a data set, named "synthetic": independently meshed poses, its known joints and the
+// end of every last bone (the capsule end under each tip) as truth, its head tip vertex as source.
 BenchmarkDataset synthetic_dataset(const SyntheticFigureOptions& options = {},
                                    const Reporter& reporter = silent_reporter());
 

@@ -4,6 +4,8 @@
 //   3. harmonic function per pose
 //   4. Reeb graph per pose, its key-node tree, the topological filter (skeleton_tree.h)   timings.reeb
 //   5. isocurve correspondence by isovalue and branch, refined by ∫K dl in a window      timings.joints
+//      (leaf branches: limb sections, level sets of the distance from the limb's tip, limb_sections.h; the
+//      root and the tips at the centres of the source's and the extremities' caps)
 //   6. joints: local maxima of D(i) = max_k |∫H/∫dl (pose k) - ∫H/∫dl (reference)| along each branch, shared
 //      by symmetric branches; key nodes (source end, junctions, tips) are joints; angle filter
 //   7. refinement with equal bone lengths (fit_joints.h)                                  timings.optimise
@@ -36,6 +38,14 @@ struct ExtractOptions {
   double max_extremity_mismatch = 0.5;
   // Isocurve correspondence: search +-curvature_window uniform levels for the best ∫K dl match.
   int curvature_window = 2;
+  // Leaf branches (limbs) use limb sections, the level sets of the geodesic distance from their extremity, every
+  // limb_section_step * sqrt(area), instead of the isocurves of f (limb_sections.h: the isocurves of f miss the
+  // part of a limb next to the body); false: the paper's isocurves everywhere.
+  bool limb_sections = true;
+  double limb_section_step = 0.004;
+  // A limb's sections reach the farthest point from its tip of its first isocurve of f (the split saddle), and
+  // go on towards the body while their radius stays within (1 + limb_growth) of the radius there.
+  double limb_growth = 0.25;
   // Joint detection along each branch, parameterised by arc length s (the path of isocurve centres on the
   // reference) in units of sqrt(area), so that it depends neither on how f spreads its levels nor on the
   // triangulation. The score of an isocurve is
@@ -56,6 +66,9 @@ struct ExtractOptions {
   // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
   // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
   bool branch_root_joints = true;
+  // An inner branch whose two junctions are closer than junction_merge times the body's radius there (the
+  // local radius of the parent branch's last isocurve) is collapsed: its junctions are one joint.
+  double junction_merge = 1.0;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
   // Leaf branches of one symmetry group share their joints only when their extremities' geodesic-distance

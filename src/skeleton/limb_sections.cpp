@@ -1,0 +1,64 @@
+#include "hskel/skeleton/limb_sections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hskel/core/error.h"
+
+namespace hskel {
+
+std::vector<Isocurve> limb_sections(const Mesh& mesh, const Eigen::VectorXd& tip_distance, double step, int count,
+                                    const Eigen::VectorXd& H, const Eigen::VectorXd& K) {
+  if (!(step > 0.0)) throw InvalidInput("limb_sections: step must be > 0");
+  if (count < 0) throw InvalidInput("limb_sections: count must be >= 0");
+  if (tip_distance.size() != mesh.num_vertices())
+    throw InvalidInput("limb_sections: tip_distance has " + std::to_string(tip_distance.size()) +
+                       " values for " + std::to_string(mesh.num_vertices()) + " vertices");
+  std::vector<double> values(count);
+  for (int j = 0; j < count; ++j) values[j] = (j + 1) * step;
+  // level_sets needs finite values or NaN; an infinite distance (unreachable vertex) is absent.
+  Eigen::VectorXd d = tip_distance;
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (std::isinf(d[i])) d[i] = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::vector<Isocurve>> levels = level_sets(mesh, d, values, H, K);
+
+  std::vector<Isocurve> out(count);
+  Eigen::Index tip = -1;  // the vertex nearest the tip: the smallest finite distance
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (std::isfinite(d[i]) && (tip < 0 || d[i] < d[tip])) tip = i;
+  if (tip < 0) return out;
+  Eigen::Vector3d previous = mesh.V().row(tip).transpose();
+  for (int j = 0; j < count; ++j) {
+    std::vector<Isocurve>& curves = levels[j];
+    if (curves.empty()) break;  // past the far end: this and every further section stay empty
+    size_t best = 0;
+    for (size_t c = 1; c < curves.size(); ++c)
+      if ((curves[c].center - previous).squaredNorm() < (curves[best].center - previous).squaredNorm()) best = c;
+    out[j] = std::move(curves[best]);
+    previous = out[j].center;
+  }
+  return out;
+}
+
+int cap_section(const std::vector<Isocurve>& sections, double step) {
+  int j = 0;
+  while (j < static_cast<int>(sections.size()) && (j + 1) * step < 0.25 * sections[j].length) ++j;
+  return j;
+}
+
+CurveFieldStats field_on_curve(const Mesh& mesh, const Eigen::VectorXd& field, const Isocurve& curve) {
+  CurveFieldStats s;
+  if (curve.edges.empty()) return s;
+  s.max = -std::numeric_limits<double>::infinity();
+  for (size_t p = 0; p < curve.edges.size(); ++p) {
+    const int e = curve.edges[p];
+    const double v = (1.0 - curve.t[p]) * field[mesh.E()(e, 0)] + curve.t[p] * field[mesh.E()(e, 1)];
+    s.mean += v / static_cast<double>(curve.edges.size());
+    s.max = std::max(s.max, v);
+  }
+  return s;
+}
+
+}  // namespace hskel
