@@ -118,6 +118,34 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
   EXPECT_LT(cd, 0.02);
 }
 
+// KNOWN DEFECT (issue 3, "mirror orientation against truth"), disabled so that main stays green: on pose 1 of
+// this figure both mirror pairs come out swapped (the left arm's constraint on the right arm, and so on), while
+// poses 2-4 are right. Fixing match_extremities' orientation test should enable this test again.
+TEST(ExtractSkeleton, DISABLED_MirrorTwinsKeepTheirSideInEveryPose) {
+  // Left and right limbs have identical geodesic descriptors; the orientation test must settle them. The figure's
+  // tips are known per limb in every pose, so every pose's constraint i must sit on the limb it sits on in the
+  // reference (several of these poses need a mirror swap after the assignment).
+  const ExtractionRun& run = default_run();
+  const ExtractResult& r = run.result;
+  const double diag = run.fig.poses[0].mesh.bbox_diagonal();
+  auto nearest_tip = [&](size_t k, int vertex, double* distance) {
+    const SyntheticPose& p = run.fig.poses[k];
+    const Eigen::RowVector3d x = p.mesh.V().row(vertex);
+    Eigen::Index t = 0;
+    *distance = std::sqrt((p.tips.rowwise() - x).rowwise().squaredNorm().minCoeff(&t));
+    return static_cast<int>(t);
+  };
+  for (size_t i = 0; i < r.constraints.size(); ++i) {
+    double d = 0.0;
+    const int limb = nearest_tip(0, r.poses[0].extremity_vertices[i], &d);
+    ASSERT_LT(d, 0.05 * diag) << "constraint " << i << " is on no limb tip";
+    for (size_t k = 1; k < r.poses.size(); ++k) {
+      EXPECT_EQ(nearest_tip(k, r.poses[k].extremity_vertices[i], &d), limb) << "pose " << k << ", constraint " << i;
+      EXPECT_LT(d, 0.05 * diag) << "pose " << k << ", constraint " << i;
+    }
+  }
+}
+
 TEST(ExtractSkeleton, BoneLengthsEqualAcrossPoses) {
   const ExtractResult& r = default_run().result;
   EXPECT_LT(r.bone_length_spread, 1e-6);
