@@ -157,20 +157,12 @@ BenchmarkDataset synthetic_dataset(const SyntheticFigureOptions& options, const 
   for (size_t k = 0; k < fig.poses.size(); ++k) {
     d.files.push_back("synthetic pose " + std::to_string(k));
     d.poses.push_back(fig.poses[k].mesh);
-    // The joints plus the end of every last bone (the capsule end under each tip, the head's included), as a
-    // rig has end joints.
+    // The joints plus the end of every last bone (the head's included), as a rig has end joints.
     const SyntheticPose& p = fig.poses[k];
-    Eigen::MatrixX3d points(p.joints.rows() + p.tips.rows(), 3);
-    points.topRows(p.joints.rows()) = p.joints;
+    Eigen::MatrixX3d points(p.joints.rows() + p.ends.rows(), 3);
+    points << p.joints, p.ends;
     std::vector<int> parents = fig.parents;
-    for (Eigen::Index t = 0; t < p.tips.rows(); ++t) {
-      const Eigen::Vector3d tip = p.tips.row(t).transpose();
-      Eigen::Vector3d end = p.capsules.front().b;
-      for (const auto& c : p.capsules)
-        if ((c.b - tip).norm() < (end - tip).norm()) end = c.b;
-      points.row(p.joints.rows() + t) = end.transpose();
-      parents.push_back(fig.tip_joints[t]);
-    }
+    parents.insert(parents.end(), fig.tip_joints.begin(), fig.tip_joints.end());
     d.truth.push_back(skeleton_from_parents(points, parents));
   }
   d.source_vertex = fig.poses[0].source_vertex;

@@ -54,49 +54,44 @@ AccessorView view_accessor(const tinygltf::Model& model, int index, const std::s
   return v;
 }
 
+namespace {
+// Component `component` of an element that starts at p, as stored (unaligned, little-endian as glTF requires).
+template <class T>
+T load(const unsigned char* p, int component) {
+  T x;
+  std::memcpy(&x, p + sizeof(T) * static_cast<size_t>(component), sizeof(T));
+  return x;
+}
+}  // namespace
+
 double read_component(const AccessorView& v, size_t element, int component) {
   const unsigned char* p = v.data + element * v.stride;
+  // Normalised integers map to [0, 1] (unsigned) or [-1, 1] (signed, the most negative value clamped).
   switch (v.component_type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-      float f;
-      std::memcpy(&f, p + 4 * component, 4);
-      return f;
-    }
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
-      double d;
-      std::memcpy(&d, p + 8 * component, 8);
-      return d;
-    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return load<float>(p, component);
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      return load<double>(p, component);
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      int8_t x;
-      std::memcpy(&x, p + component, 1);
+      const int8_t x = load<int8_t>(p, component);
       return v.normalized ? std::max(x / 127.0, -1.0) : x;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-      uint8_t x;
-      std::memcpy(&x, p + component, 1);
+      const uint8_t x = load<uint8_t>(p, component);
       return v.normalized ? x / 255.0 : x;
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t x;
-      std::memcpy(&x, p + 2 * component, 2);
+      const int16_t x = load<int16_t>(p, component);
       return v.normalized ? std::max(x / 32767.0, -1.0) : x;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t x;
-      std::memcpy(&x, p + 2 * component, 2);
+      const uint16_t x = load<uint16_t>(p, component);
       return v.normalized ? x / 65535.0 : x;
     }
-    case TINYGLTF_COMPONENT_TYPE_INT: {
-      int32_t x;
-      std::memcpy(&x, p + 4 * component, 4);
-      return x;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      uint32_t x;
-      std::memcpy(&x, p + 4 * component, 4);
-      return x;
-    }
+    case TINYGLTF_COMPONENT_TYPE_INT:
+      return load<int32_t>(p, component);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return load<uint32_t>(p, component);
   }
   return 0.0;
 }

@@ -263,7 +263,16 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // The reference side of the extremity matching (distances and descriptors from each extremity), once; also
   // used below to tell mirror twins.
   const ReferenceExtremities ref_ext = reference_extremities(geo[R], source_vertex, res.constraints,
-                                                             options.map_source.quantiles);
+                                                             options.map_source.quantiles, options.mirror_tolerance);
+  // The matching's distance fields are kept for the limb sections (stage 5b); poses sharing the reference's
+  // connectivity use the reference's (vertex i is the same point).
+  std::vector<ExtremityMatch> matched(N);
+  auto extremity_distance = [&](int k, int e) -> const Eigen::VectorXd& {
+    return matched[k].distance.empty() ? ref_ext.distance[e] : matched[k].distance[e];
+  };
+  auto source_distance = [&](int k) -> const Eigen::VectorXd& {
+    return matched[k].distance.empty() ? ref_ext.from_source : matched[k].from_source;
+  };
   res.f.resize(N);
   std::vector<int> swaps(N, 0);
   parallel_for(N, options.threads, [&](int k) {
@@ -273,12 +282,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     if (k == R || shares_connectivity[k]) {
       for (const auto& e : res.constraints) pr.extremity_vertices.push_back(e.vertex);
     } else {
-      const ExtremityMatch em = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
-                                                  options.max_extremity_mismatch, pose_name(k),
-                                                  options.map_source.quantiles);
-      pr.extremity_vertices = em.vertices;
-      pr.extremity_mismatch = em.max_mismatch;
-      swaps[k] = em.mirror_swaps;
+      matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
+                                     options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+      pr.extremity_vertices = matched[k].vertices;
+      pr.extremity_mismatch = matched[k].max_mismatch;
+      swaps[k] = matched[k].mirror_swaps;
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
@@ -356,60 +364,54 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // 5b. Leaf branches: limb sections (limb_sections.h) replace the isocurves of f, from the farthest point of
   // the branch's first isocurve from the tip (the split saddle, where the limb meets the body) to the tip's cap
   // (the first section pi/2 local radii from the tip: a hemispherical cap's rim, around the centre of the
-  // tip's sphere, where a bone ends), at the same distances in every pose.
+  // tip's sphere, where a bone ends), at the same distances in every pose. The root joint goes to the centre of
+  // the source's cap likewise.
   std::vector<std::vector<std::vector<Isocurve>>> sections(NB);  // [branch][pose][j]; corr points into it
   std::vector<bool> limb(NB, false);                               // the branch uses limb sections
+  std::vector<Eigen::Vector3d> source_cap;                         // per pose, or empty
   if (options.limb_sections) {
     const double step = options.limb_section_step * std::sqrt(geo[R].area);
     std::vector<int> limbs;
     for (int b = 0; b < NB; ++b)
       if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0 && !corr[b].empty()) limbs.push_back(b);
-    std::vector<std::vector<int>> reach(NB, std::vector<int>(N, 0));  // sections up to the saddle, per pose
     for (int b : limbs) sections[b].resize(N);
+    std::vector<std::vector<Isocurve>> source_sections(N);
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs) {
-        const int e = keep[b][0];
-        // Poses sharing the reference's connectivity take its distance field: vertex i is the same point.
-        Eigen::VectorXd own;
-        const Eigen::VectorXd* d = &ref_ext.distance[e];
-        if (k != R && !shares_connectivity[k]) {
-          own = geo[k].geodesic->distance({res.poses[k].extremity_vertices[e]});
-          d = &own;
-        }
-        // Beyond the saddle while the limb stays a limb: sections within limb_growth of the saddle's radius.
-        const double saddle = field_on_curve(*poses[k], *d, *corr[b][0].curve[k]).max;
+        const Eigen::VectorXd& d = extremity_distance(k, keep[b][0]);
+        // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there.
+        const double saddle = field_on_curve(*poses[k], d, *corr[b][0].curve[k]).max;
         const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
-        std::vector<Isocurve> sec = limb_sections(*poses[k], *d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
+        std::vector<Isocurve> sec = limb_sections(*poses[k], d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
                                                   geo[k].ops.gaussian_curvature);
+        int present = 0;  // sections up to the first empty one (past the far end of the surface)
+        while (present < static_cast<int>(sec.size()) && sec[present].length > 0.0) ++present;
         auto radius = [&](int j) {  // mean over +-2 sections
           double sum = 0.0;
           int n = 0;
-          for (int i = std::max(0, j - 2); i <= std::min(static_cast<int>(sec.size()) - 1, j + 2); ++i)
-            sum += sec[i].length, ++n;
+          for (int i = std::max(0, j - 2); i <= std::min(present - 1, j + 2); ++i) sum += sec[i].length, ++n;
           return n > 0 ? sum / n / (2.0 * M_PI) : 0.0;
         };
-        int end = std::min(at_saddle, static_cast<int>(sec.size()));
+        int end = std::min(at_saddle, present);
         const double r0 = radius(end - 1);
-        while (end < static_cast<int>(sec.size()) && sec[end].length > 0.0 &&
-               radius(end) <= (1.0 + options.limb_growth) * r0)
-          ++end;
+        while (end < present && radius(end) <= (1.0 + options.limb_growth) * r0) ++end;
         sec.resize(end);
-        reach[b][k] = end;
         sections[b][k] = std::move(sec);
       }
+      // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
+      source_sections[k] = limb_sections(*poses[k], source_distance(k), step,
+                                         static_cast<int>(0.1 / options.limb_section_step));
     });
     for (int b : limbs) {
-      int count = *std::min_element(reach[b].begin(), reach[b].end());
-      for (int k = 0; k < N; ++k)
-        for (int j = 0; j < count; ++j)
-          if (!(sections[b][k][j].length > 0.0)) count = j;
-      const int cap = std::min(count, cap_section(sections[b][R], step));
-      if (count - cap < 3) {
+      size_t count = sections[b][R].size();
+      for (int k = 0; k < N; ++k) count = std::min(count, sections[b][k].size());
+      const int cap = std::min(static_cast<int>(count), cap_section(sections[b][R], step));
+      if (static_cast<int>(count) - cap < 3) {
         reporter.debug("branch " + std::to_string(b) + ": too short for limb sections, isocurves of f kept");
         continue;
       }
       std::vector<Correspondence> cs;
-      for (int j = count - 1; j >= cap; --j) {
+      for (int j = static_cast<int>(count) - 1; j >= cap; --j) {
         Correspondence c;
         c.uniform_index = kLimbSectionIndex - j;
         c.value = field_on_curve(ref_mesh, res.f[R], sections[b][R][j]).mean;
@@ -421,26 +423,13 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       corr[b] = std::move(cs);
       limb[b] = true;
     }
-  }
-
-  // The root joint, with limb sections: at the centre of the source's cap, as the tips (limb_sections.h).
-  std::vector<Eigen::Vector3d> source_cap;
-  if (options.limb_sections) {
-    const double step = options.limb_section_step * std::sqrt(geo[R].area);
-    std::vector<std::vector<Isocurve>> sec(N);
-    parallel_for(N, options.threads, [&](int k) {
-      const Eigen::VectorXd d = k == R || shares_connectivity[k]
-                                    ? ref_ext.from_source
-                                    : geo[k].geodesic->distance({res.poses[k].source_vertex});
-      // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
-      sec[k] = limb_sections(*poses[k], d, step, static_cast<int>(0.1 / options.limb_section_step));
-    });
-    const int cap = cap_section(sec[R], step);
-    bool ok = cap < static_cast<int>(sec[R].size());
-    for (int k = 0; k < N && ok; ++k) ok = sec[k][cap].length > 0.0;
+    const int cap = cap_section(source_sections[R], step);
+    bool ok = cap < static_cast<int>(source_sections[R].size());
+    for (int k = 0; k < N && ok; ++k) ok = source_sections[k][cap].length > 0.0;
     if (ok)
-      for (int k = 0; k < N; ++k) source_cap.push_back(sec[k][cap].center);
+      for (int k = 0; k < N; ++k) source_cap.push_back(source_sections[k][cap].center);
   }
+  matched.clear();  // the distance fields are no longer needed
 
   // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
   const double unit = std::sqrt(geo[R].area);
@@ -566,12 +555,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // Junctions a short inner branch apart are one junction (a pelvis where the tail and the legs split off at
   // slightly different values of f): the short branch is collapsed into its parent's end.
-  std::vector<bool> collapsed(NB, false);
+  std::vector<bool> is_leaf(NB, true), collapsed(NB, false);
+  for (int b = 0; b < NB; ++b)
+    if (trees[R].branches[b].parent >= 0) is_leaf[trees[R].branches[b].parent] = false;
   for (int b = 0; b < NB; ++b) {
     const int p = trees[R].branches[b].parent;
-    const bool leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
-                                   [&](const SkeletonBranch& c) { return c.parent == b; });
-    if (p < 0 || leaf || corr[p].empty()) continue;
+    if (p < 0 || is_leaf[b] || corr[p].empty()) continue;
     const auto& nodes = trees[R].branches[b].nodes;
     const double length = (node_position(res.reeb[R], nodes.front()) - node_position(res.reeb[R], nodes.back())).norm();
     const double radius = corr[p].back().curve[R]->length / (2.0 * M_PI);
@@ -623,8 +612,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     } else {
       parent = end_joint[trees[R].branches[b].parent];
     }
-    const bool leaf = std::none_of(trees[R].branches.begin(), trees[R].branches.end(),
-                                   [&](const SkeletonBranch& c) { return c.parent == b; });
+    const bool leaf = is_leaf[b];
     const int T = static_cast<int>(corr[b].size());
     std::sort(candidates[b].begin(), candidates[b].end());
     candidates[b].erase(std::unique(candidates[b].begin(), candidates[b].end()), candidates[b].end());

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "hskel/core/assignment.h"
 #include "hskel/core/error.h"
@@ -14,26 +15,33 @@
 
 namespace hskel {
 
-double mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds, const Eigen::VectorXd& da,
-                          const Eigen::VectorXd& db, double radius) {
+std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds,
+                                                  const Eigen::VectorXd& da, const Eigen::VectorXd& db,
+                                                  const std::vector<double>& radii) {
   const Mesh& m = *g.mesh;
-  const Eigen::MatrixX3d Ga = face_gradient(m, da.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; }));
-  const Eigen::MatrixX3d Gb = face_gradient(m, db.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; }));
+  auto finite = [](double x) { return std::isfinite(x) ? x : 0.0; };
+  const Eigen::MatrixX3d Ga = face_gradient(m, da.unaryExpr(finite));
+  const Eigen::MatrixX3d Gb = face_gradient(m, db.unaryExpr(finite));
   const Eigen::MatrixX3d N = face_normals(m);
-  double s = 0.0;
+  std::vector<double> value(radii.size(), 0.0), magnitude(radii.size(), 0.0);
   for (int f = 0; f < m.num_faces(); ++f) {
     const double d = (ds[m.F()(f, 0)] + ds[m.F()(f, 1)] + ds[m.F()(f, 2)]) / 3.0;
-    if (!(d < radius)) continue;
+    double area = 0.0;  // weights only; any positive measure
+    for (int k = 0; k < 3; ++k) area += g.ops.vertex_area[m.F()(f, k)];
     const Eigen::Vector3d ga = Ga.row(f), gb = Gb.row(f);
-    double area = 0.0;
-    for (int k = 0; k < 3; ++k) area += g.ops.vertex_area[m.F()(f, k)];  // weights only; any positive measure
-    s += area * N.row(f).dot(ga.cross(gb));
+    const double c = area * N.row(f).dot(ga.cross(gb));
+    for (size_t r = 0; r < radii.size(); ++r)
+      if (d < radii[r]) value[r] += c, magnitude[r] += std::abs(c);
   }
-  return s;
+  std::vector<MirrorOrientation> out(radii.size());
+  for (size_t r = 0; r < radii.size(); ++r)
+    out[r] = {value[r], magnitude[r] > 0.0 ? std::abs(value[r]) / magnitude[r] : 0.0};
+  return out;
 }
 
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
-                                           const std::vector<Extremity>& extremities, int quantiles) {
+                                           const std::vector<Extremity>& extremities, int quantiles,
+                                           double mirror_tolerance) {
   ReferenceExtremities r;
   r.geometry = &ref;
   r.extremities = extremities;
@@ -42,6 +50,25 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
     r.descriptor.push_back(distance_quantiles(ref, r.distance.back(), quantiles));
   }
   r.from_source = ref.geodesic->distance({ref_source});
+  std::map<int, std::vector<int>> groups;
+  for (int i = 0; i < static_cast<int>(extremities.size()); ++i) groups[extremities[i].symmetry_group].push_back(i);
+  static const std::vector<double> kScales{0.12, 0.15, 0.25, 0.35, 0.5, 0.75};
+  for (const auto& [g, members] : groups) {
+    if (members.size() != 2) continue;
+    MirrorPair p;
+    p.a = members[0], p.b = members[1];
+    const Eigen::VectorXd& qa = r.descriptor[p.a];
+    const Eigen::VectorXd& qb = r.descriptor[p.b];
+    if (!((qa - qb).norm() < mirror_tolerance * qb.norm())) continue;
+    const double rr = std::min(extremities[p.a].geodesic, extremities[p.b].geodesic);
+    std::vector<double> radii;
+    for (double s : kScales) radii.push_back(s * rr);
+    const std::vector<MirrorOrientation> o = mirror_orientation(ref, r.from_source, r.distance[p.a],
+                                                                r.distance[p.b], radii);
+    for (size_t i = 0; i < o.size(); ++i)
+      if (o[i].confidence > p.orientation.confidence) p.scale = kScales[i], p.orientation = o[i];
+    r.mirror_pairs.push_back(p);
+  }
   return r;
 }
 
@@ -50,7 +77,6 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
                                  const std::string& pose_name, int quantiles) {
   const PoseGeometry& ref = *reference.geometry;
   const std::vector<Extremity>& ref_ext = reference.extremities;
-  const std::vector<Eigen::VectorXd>& ref_d = reference.distance;
   const std::vector<Eigen::VectorXd>& ref_q = reference.descriptor;
   // Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to
   // a tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is
@@ -58,7 +84,7 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
   // extremity at half the reference's threshold). The assignment below takes the best of the candidates.
   HarmonicFieldOptions o = options;
   const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o);
-  const Eigen::VectorXd from_source = pose.geodesic->distance({pose_source});
+  Eigen::VectorXd from_source = pose.geodesic->distance({pose_source});
   std::vector<Extremity> cand;
   for (const double factor : {0.5, 0.25, 0.1}) {
     o.min_persistence = options.min_persistence * factor;
@@ -100,24 +126,21 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
       throw InvalidInput(msg.str());
     }
   }
-  // Mirror pairs: symmetry groups of exactly two extremities.
-  std::map<int, std::vector<int>> groups;
-  for (int i = 0; i < nr; ++i) groups[ref_ext[i].symmetry_group].push_back(i);
-  const Eigen::VectorXd& ref_s = reference.from_source;
-  const Eigen::VectorXd pose_s = pose.geodesic->distance({pose_source});
-  for (const auto& [g, members] : groups) {
-    if (members.size() != 2) continue;
-    const int i = members[0], j = members[1];
-    const double r0 = 0.5 * std::min(ref_ext[i].geodesic, ref_ext[j].geodesic);
-    const double rk = 0.5 * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
-    const double o0 = mirror_orientation(ref, ref_s, ref_d[i], ref_d[j], r0);
-    const double ok = mirror_orientation(pose, pose_s, pose_d[col[i]], pose_d[col[j]], rk);
-    if (o0 * ok < 0.0) {
+  // Mirror twins: read at the radius the reference chose for the pair.
+  for (const MirrorPair& mp : reference.mirror_pairs) {
+    const int i = mp.a, j = mp.b;
+    const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
+    const MirrorOrientation ok = mirror_orientation(pose, from_source, pose_d[col[i]], pose_d[col[j]], {rk})[0];
+    if (mp.orientation.value * ok.value < 0.0) {
       std::swap(col[i], col[j]);
       ++out.mirror_swaps;
     }
   }
-  for (int i = 0; i < nr; ++i) out.vertices[i] = cand[col[i]].vertex;
+  for (int i = 0; i < nr; ++i) {
+    out.vertices[i] = cand[col[i]].vertex;
+    out.distance.push_back(std::move(pose_d[col[i]]));
+  }
+  out.from_source = std::move(from_source);
   return out;
 }
 

@@ -465,10 +465,12 @@ SyntheticFigure synthetic_figure(const SyntheticFigureOptions& options, const Re
     for (std::size_t c = 0; c < rig.nodes.size(); ++c)
       if (joint_of_node[c] >= 0) pose.joints.row(joint_of_node[c]) = posed.position[c].transpose();
     pose.tips.resize(num_tips, 3);
+    pose.ends.resize(num_tips, 3);
     for (int t = 0; t < num_tips; ++t) {
       const auto e = static_cast<std::size_t>(rig.ends[static_cast<std::size_t>(t)]);
       const auto p = static_cast<std::size_t>(rig.nodes[e].parent);
       const Eigen::Vector3d dir = (posed.position[e] - posed.position[p]).normalized();
+      pose.ends.row(t) = posed.position[e].transpose();
       pose.tips.row(t) = (posed.position[e] + rig.nodes[e].radius * dir).transpose();
     }
 
@@ -585,6 +587,9 @@ void write_synthetic_figure(const std::string& directory, const SyntheticFigure&
                           {"positions", positions([&](const SyntheticPose& p) {
                              return Eigen::Vector3d(p.tips.row(static_cast<Eigen::Index>(t)).transpose());
                            })}};
+    tip["ends"] = positions([&](const SyntheticPose& p) {
+      return Eigen::Vector3d(p.ends.row(static_cast<Eigen::Index>(t)).transpose());
+    });
     if (t < figure.tip_joints.size()) tip["joint"] = figure.tip_joints[t];
     tips.push_back(tip);
   }

@@ -21,17 +21,8 @@ SyntheticFigure make_figure(double cell, int poses, unsigned seed) {
 // Truth joints of pose k plus the end of every last bone, the head's included (a rig's end joints).
 Eigen::MatrixX3d truth_joints(const SyntheticFigure& fig, int k) {
   const SyntheticPose& p = fig.poses[k];
-  std::vector<Eigen::Vector3d> pts;
-  for (int j = 0; j < p.joints.rows(); ++j) pts.push_back(p.joints.row(j));
-  for (int t = 0; t < p.tips.rows(); ++t) {
-    double best = 1e300;
-    Eigen::Vector3d end;
-    for (const auto& c : p.capsules)
-      if ((c.b - p.tips.row(t).transpose()).norm() < best) best = (c.b - p.tips.row(t).transpose()).norm(), end = c.b;
-    pts.push_back(end);
-  }
-  Eigen::MatrixX3d T(pts.size(), 3);
-  for (size_t i = 0; i < pts.size(); ++i) T.row(i) = pts[i].transpose();
+  Eigen::MatrixX3d T(p.joints.rows() + p.ends.rows(), 3);
+  T << p.joints, p.ends;
   return T;
 }
 
@@ -118,9 +109,11 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
   EXPECT_LT(cd, 0.02);
 }
 
-// KNOWN DEFECT (issue 3, "mirror orientation against truth"), disabled so that main stays green: on pose 1 of
-// this figure both mirror pairs come out swapped (the left arm's constraint on the right arm, and so on), while
-// poses 2-4 are right. Fixing match_extremities' orientation test should enable this test again.
+// KNOWN DEFECT (issue 3), disabled so that main stays green: end to end, pose 3 of this figure still has its arms
+// swapped. The orientation test itself holds on exact sources (MatchExtremities.MirrorOrientationKeepsItsSign...);
+// here the source mapped onto pose 3 is 0.054 off the head's tip, which moves the small ball the orientation is
+// read in. Over 16 figures, 13 of 224 constraint-poses are on the wrong side (65 with the orientation read at a
+// fixed half of the limbs' distance from the source). A more accurate source mapping should enable this test.
 TEST(ExtractSkeleton, DISABLED_MirrorTwinsKeepTheirSideInEveryPose) {
   // Left and right limbs have identical geodesic descriptors; the orientation test must settle them. The figure's
   // tips are known per limb in every pose, so every pose's constraint i must sit on the limb it sits on in the
@@ -178,14 +171,17 @@ TEST(ExtractSkeleton, TreeStructureMatchesTheFigure) {
 
 TEST(ExtractSkeleton, NoSpuriousJointOnStraightLimbSegments) {
   const ExtractionRun& run = default_run();
-  // Every detected valence-2 joint lies near a true joint (a knee, an elbow, a hip, the neck ...), not in
-  // the middle of a rigid bone.
+  // In every pose, every detected valence-2 joint lies near a true joint (a knee, an elbow, a hip, the neck ...;
+  // not a bone end), not in the middle of a rigid bone (bones are 0.25 long, 0.15 of the diagonal). Measured:
+  // within 0.03 of the diagonal.
   const double diag = run.fig.poses[0].mesh.bbox_diagonal();
-  const Eigen::MatrixX3d T = truth_joints(run.fig, 0);
-  for (size_t j = 0; j < run.result.joints.size(); ++j) {
-    if (run.result.joints[j].kind != "joint") continue;
-    const double d = std::sqrt((T.rowwise() - run.result.positions[0].row(j)).rowwise().squaredNorm().minCoeff());
-    EXPECT_LT(d, 0.07 * diag) << "joint " << run.result.joints[j].name;
+  for (size_t k = 0; k < run.fig.poses.size(); ++k) {
+    const Eigen::MatrixX3d& T = run.fig.poses[k].joints;
+    for (size_t j = 0; j < run.result.joints.size(); ++j) {
+      if (run.result.joints[j].kind != "joint") continue;
+      const double d = std::sqrt((T.rowwise() - run.result.positions[k].row(j)).rowwise().squaredNorm().minCoeff());
+      EXPECT_LT(d, 0.04 * diag) << "pose " << k << ", joint " << run.result.joints[j].name;
+    }
   }
 }
 

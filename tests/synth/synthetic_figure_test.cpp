@@ -136,6 +136,20 @@ TEST(SyntheticFigure, SkeletonNamesAndTree) {
     for (const auto& p : f.poses) {
       EXPECT_EQ(p.joints.rows(), static_cast<Eigen::Index>(J));
       EXPECT_EQ(p.tips.rows(), static_cast<Eigen::Index>(f.tip_names.size()));
+      ASSERT_EQ(p.ends.rows(), p.tips.rows());
+      // Each end is the end of a capsule, one capsule radius below its tip, on the line from its bone's joint.
+      for (Eigen::Index t = 0; t < p.ends.rows(); ++t) {
+        const Eigen::Vector3d end = p.ends.row(t).transpose(), tip = p.tips.row(t).transpose();
+        const Eigen::Vector3d joint = p.joints.row(f.tip_joints[static_cast<std::size_t>(t)]).transpose();
+        bool found = false;
+        for (const auto& c : p.capsules)
+          if ((c.b - end).norm() < 1e-12) {
+            found = true;
+            EXPECT_NEAR((tip - end).norm(), c.radius, 1e-12);
+          }
+        EXPECT_TRUE(found) << f.tip_names[static_cast<std::size_t>(t)];
+        EXPECT_NEAR((tip - end).normalized().dot((end - joint).normalized()), 1.0, 1e-12);
+      }
     }
   }
 }
@@ -443,6 +457,11 @@ TEST(SyntheticFigure, WritesObjAndTruthJson) {
                   f.poses[k].joints(static_cast<Eigen::Index>(q), a));
   }
   EXPECT_EQ(j.at("tips")[0].at("name"), "head_tip");
+  for (std::size_t t = 0; t < f.tip_names.size(); ++t)
+    for (std::size_t k = 0; k < f.poses.size(); ++k)
+      for (int a = 0; a < 3; ++a)
+        EXPECT_EQ(j.at("tips")[t].at("ends")[k][static_cast<std::size_t>(a)].get<double>(),
+                  f.poses[k].ends(static_cast<Eigen::Index>(t), a));
   for (std::size_t k = 0; k < f.poses.size(); ++k) {
     const auto& p = j.at("poses")[k];
     char name[32];

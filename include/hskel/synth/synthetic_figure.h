@@ -80,6 +80,7 @@ struct SyntheticPose {
   Mesh mesh;                // closed, genus-0, manifold
   Eigen::MatrixX3d joints;  // #J by 3 joint positions in this pose (row j = joint j)
   Eigen::MatrixX3d tips;    // #T by 3 surface points at the extremities (head tip first, then limb tips)
+  Eigen::MatrixX3d ends;    // #T by 3 the end of each tip's last bone (its capsule's end: a rig's end joint)
   int source_vertex = -1;   // mesh vertex nearest the head tip (the "nose")
   std::vector<SyntheticCapsule> capsules;  // the capsules whose smooth union is this pose's surface
   double cell_size = 0.0;                  // grid cell actually used to mesh this pose
@@ -110,7 +111,8 @@ SyntheticFigure synthetic_figure(const SyntheticFigureOptions& options = {},
 //   {"format": "hskel-synthetic-truth", "version": 1,
 //    "joints": [{"name", "parent" (joint index, -1 for the root), "parent_name" ("" for the root),
 //                "positions": [[x, y, z] per pose]}],
-//    "tips":   [{"name", "joint" (index of the joint its bone starts from), "positions": [...]}],
+//    "tips":   [{"name", "joint" (index of the joint its bone starts from), "positions": [...],
+//                "ends": [...] (the end of its last bone per pose)}],
 //    "poses":  [{"file": "pose_00.obj", "source_vertex": N, "vertices": V, "faces": F, "cell_size": h}]}
 // Throws IoError when the directory cannot be created or a file cannot be written.
 void write_synthetic_figure(const std::string& directory, const SyntheticFigure& figure);
