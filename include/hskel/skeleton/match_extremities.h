@@ -35,7 +35,8 @@ struct ExtremityMatch {
 // sign all over the ball). No single radius works for every shape (measured on 178 pose-pairs with known sides:
 // 0.5 of the pair's distance to the source, this stage's first choice, had 35 wrong; 0.05-0.15 had 17-19 wrong,
 // most on the horse gallop and the Fox), so the reference picks, per mirror pair, the radius where its
-// orientation is clearest, and every pose is read at that radius (6 wrong of 178, all on the two human
+// orientation is clearest (among 0.12-0.75 of that distance: smaller balls are upset by a mapped source a few
+// local radii off), and every pose is read at that radius (3 wrong of 178, all on the two human
 // figures, whose source at the top of the head sees left and right in opposite directions).
 struct MirrorOrientation {
   double value = 0.0;
