@@ -7,6 +7,7 @@
 #include "hskel/eval/ground_truth.h"
 #include "hskel/io/gltf_animation.h"
 #include "hskel/io/read_mesh.h"
+#include "hskel/skeleton/pose_geometry.h"
 
 namespace fs = std::filesystem;
 
@@ -83,6 +84,13 @@ BenchmarkDataset load_one(const fs::path& data, const std::string& name, const R
     std::vector<std::string> rel;
     for (const char* g : kGallop) rel.push_back(std::string("horse-gallop/") + g + ".obj");
     read_poses(d, sumner, rel, reporter);
+    // The nose: the rest pose's vertex of largest z (the rest pose faces +z; the gallop frames share its
+    // triangulation, checked). The first gallop frame's own largest z is a front hoof reaching forward.
+    const Mesh rest = read_mesh((sumner / "horse-poses" / "horse-poses.obj").string(), {}, reporter);
+    if (!same_connectivity(rest, d.poses[0]))
+      throw InvalidInput("horse-gallop: the gallop frames no longer share the rest pose's triangulation");
+    d.source_vertex = largest_z_vertex(rest);
+    d.source_note = "nose (vertex of largest z on the rest pose)";
   } else if (name == "cat" || name == "lion") {
     std::vector<std::string> rel{name + "-poses/" + name + "-reference.obj"};
     for (const auto& s : numbered(name + "-poses/" + name + "-", 1, name == "cat" ? 9 : 5, 2)) rel.push_back(s + ".obj");
@@ -120,7 +128,7 @@ BenchmarkDataset load_one(const fs::path& data, const std::string& name, const R
     throw InvalidInput("unknown benchmark data set '" + name + "' (known: " + known + ", synthetic)");
   }
   d.name = name;
-  if (name == "horse-16" || name == "horse-gallop" || name == "cat") {
+  if (name == "horse-16" || name == "cat") {
     // These face +z: the nose is the vertex of largest z.
     d.source_vertex = largest_z_vertex(d.poses[0]);
     d.source_note = "nose (vertex of largest z)";

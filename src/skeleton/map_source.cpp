@@ -17,12 +17,41 @@ double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).norm() / std::max(b.norm(), std::numeric_limits<double>::min());
 }
 
+// What tells one surface point from another, whatever the triangulation: its distance descriptor and its bulk
+// (area within head_radius x sqrt(area), and within a third of that, over the area).
+struct PointShape {
+  Eigen::VectorXd descriptor;
+  double bulk = 0.0, fine_bulk = 0.0;
+};
+
+PointShape point_shape(const PoseGeometry& g, const Eigen::VectorXd& distance, const MapSourceOptions& o) {
+  PointShape p;
+  p.descriptor = distance_quantiles(g, distance, o.quantiles);
+  const double r = o.head_radius * std::sqrt(g.area);
+  for (int v = 0; v < g.mesh->num_vertices(); ++v) {
+    if (distance[v] <= r) p.bulk += g.ops.vertex_area[v];
+    if (distance[v] <= r / 3.0) p.fine_bulk += g.ops.vertex_area[v];
+  }
+  p.bulk /= g.area;
+  p.fine_bulk /= g.area;
+  return p;
+}
+
+// Dissimilarity of two points' shapes: the descriptor's relative error plus the log-ratios of the bulks.
+double shape_cost(const Eigen::VectorXd& descriptor, double bulk, double fine_bulk, const PointShape& ref) {
+  return relative_error(descriptor, ref.descriptor) +
+         std::abs(std::log(std::max(bulk, 1e-12) / std::max(ref.bulk, 1e-12))) +
+         std::abs(std::log(std::max(fine_bulk, 1e-12) / std::max(ref.fine_bulk, 1e-12)));
+}
+
 struct Tips {
   std::vector<int> vertex;
   std::vector<Eigen::VectorXd> distance;    // geodesic distance field from each tip
   std::vector<Eigen::VectorXd> descriptor;  // its quantiles
   std::vector<double> bulk;                 // area within head_radius x sqrt(area) of the tip / area
   std::vector<double> fine_bulk;            // the same within head_radius / 3 (an ear against a muzzle)
+  std::vector<double> persistence;          // of the tip as a maximum of the centricity, relative
+  std::vector<double> mean_distance;        // area-weighted mean geodesic distance from the tip / sqrt(area)
 };
 
 Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
@@ -47,16 +76,16 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
   Tips t;
   for (const auto& mx : persistent_maxima(m, centricity, g.component, o.tip_persistence)) {
     t.vertex.push_back(mx.vertex);
+    t.persistence.push_back(mx.persistence);
     t.distance.push_back(g.geodesic->distance({mx.vertex}));
-    t.descriptor.push_back(distance_quantiles(g, t.distance.back(), o.quantiles));
-    const double r = o.head_radius * std::sqrt(g.area);
-    double a = 0.0, fine = 0.0;
-    for (int v = 0; v < m.num_vertices(); ++v) {
-      if (t.distance.back()[v] <= r) a += g.ops.vertex_area[v];
-      if (t.distance.back()[v] <= r / 3.0) fine += g.ops.vertex_area[v];
-    }
-    t.bulk.push_back(a / g.area);
-    t.fine_bulk.push_back(fine / g.area);
+    const PointShape shape = point_shape(g, t.distance.back(), o);
+    t.descriptor.push_back(shape.descriptor);
+    t.bulk.push_back(shape.bulk);
+    t.fine_bulk.push_back(shape.fine_bulk);
+    double mean = 0.0;
+    for (int v = 0; v < m.num_vertices(); ++v)
+      if (std::isfinite(t.distance.back()[v])) mean += t.distance.back()[v] * g.ops.vertex_area[v];
+    t.mean_distance.push_back(mean / (g.area * std::sqrt(g.area)));
   }
   return t;
 }
@@ -88,9 +117,7 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
     for (int k = 0; k < nb; ++k) db(j, k) = B.distance[j][B.vertex[k]] / sb;
   for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j)
-      unary(i, j) = relative_error(B.descriptor[j], A.descriptor[i]) +
-                    std::abs(std::log(std::max(B.bulk[j], 1e-12) / std::max(A.bulk[i], 1e-12))) +
-                    std::abs(std::log(std::max(B.fine_bulk[j], 1e-12) / std::max(A.fine_bulk[i], 1e-12)));
+      unary(i, j) = shape_cost(B.descriptor[j], B.bulk[j], B.fine_bulk[j], {A.descriptor[i], A.bulk[i], A.fine_bulk[i]});
   // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics by up to ~20% (measured:
   // nose to front hooves, a horse lowering its head), which a relative cost tolerates; the truncation keeps
   // one badly distorted pair from outweighing the rest.
@@ -135,6 +162,7 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (quantiles < 2) return fail("quantiles must be >= 2");
   if (!(pair_tolerance >= 0.0)) return fail("pair_tolerance must be >= 0");
   if (!(head_radius > 0.0)) return fail("head_radius must be > 0");
+  if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
   return true;
 }
 
@@ -151,7 +179,7 @@ struct SourceMapper::Reference {
   MapSourceOptions options;
   Tips tips;
   Eigen::VectorXd ds;  // geodesic distance from the source
-  Eigen::VectorXd Ds;  // its quantiles
+  PointShape shape;    // the source's descriptor and bulk
   std::once_flag computed;
 };
 
@@ -178,11 +206,11 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     Reference& r = *ref_;
     r.tips = compute_tips(ref, o);
     r.ds = ref.geodesic->distance({source});
-    r.Ds = distance_quantiles(ref, r.ds, o.quantiles);
+    r.shape = point_shape(ref, r.ds, o);
   });
   const Tips& rt = ref_->tips;
   const Eigen::VectorXd& ds = ref_->ds;
-  const Eigen::VectorXd& Ds = ref_->Ds;
+  const PointShape& source_shape = ref_->shape;
   const Tips pt = compute_tips(pose, o);
   if (pt.vertex.empty() || rt.vertex.empty()) throw InvalidInput("map_source: a pose has no protrusion tip");
 
@@ -218,22 +246,34 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     if (fit < best_fit) best_fit = fit, vertex = x;
   }
   if (vertex < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
-  // A source on a tip (the usual nose) snaps to the pose tip it landed next to: tips are the best-localised
-  // points of a shape. (Taking the pose tip matched to the source's tip instead was measured worse: a pose
-  // that detects an ear as a tip matches it to the nose about as often as the nose itself.)
+  // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
+  // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
+  // source's tip; the trilaterated vertex itself stays in the running, and the one whose shape (descriptor and
+  // bulk) is nearest the source's wins. The trilateration can stop between a nose and an ear (a wolf raising its
+  // head, a Fox's ear), where the nearest tip is the ear; and a pose that detects no nose tip matches an ear to
+  // it, so the matched tip alone is not trusted either. Measured on the 80 remeshed poses of the shared sets:
+  // sources more than 3% of the diagonal off 22 -> 17, mean error 0.047 -> 0.039 (snapping to the nearest tip
+  // within 2 tip_snap before). Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose
+  // tip was tried: as many poses got worse as better.
+  const PointShape shape = point_shape(pose, pose.geodesic->distance({vertex}), o);
   int ref_tip = -1;
   double ref_tip_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < rt.vertex.size(); ++i)
     if (ds[rt.vertex[i]] < ref_tip_d) ref_tip_d = ds[rt.vertex[i]], ref_tip = static_cast<int>(i);
   if (ref_tip >= 0 && ref_tip_d <= o.tip_snap * scale) {
+    int matched = -1;
+    for (const auto& [ri, pj] : pairs)
+      if (ri == ref_tip) matched = pj;
     int tip = -1;
-    double tip_d = 2.0 * o.tip_snap * pscale;
-    for (size_t j = 0; j < pt.vertex.size(); ++j)
-      if (pt.distance[j][vertex] < tip_d) tip_d = pt.distance[j][vertex], tip = static_cast<int>(j);
-    if (tip >= 0) vertex = pt.vertex[tip];
+    double best_cost = shape_cost(shape.descriptor, shape.bulk, shape.fine_bulk, source_shape);
+    for (size_t j = 0; j < pt.vertex.size(); ++j) {
+      if (!(pt.distance[j][vertex] < o.head_radius * pscale) && static_cast<int>(j) != matched) continue;
+      const double c = shape_cost(pt.descriptor[j], pt.bulk[j], pt.fine_bulk[j], source_shape);
+      if (c < best_cost) best_cost = c, tip = static_cast<int>(j);
+    }
+    if (tip >= 0) return {pt.vertex[tip], relative_error(pt.descriptor[tip], source_shape.descriptor), "descriptor"};
   }
-  const Eigen::VectorXd Dx = distance_quantiles(pose, pose.geodesic->distance({vertex}), o.quantiles);
-  return {vertex, relative_error(Dx, Ds), "descriptor"};
+  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
 }
 
 SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose, const MapSourceOptions& o) {
@@ -246,22 +286,42 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   const Tips t = compute_tips(g, o);
   if (t.vertex.empty()) throw InvalidInput("choose_source: the shape has no protrusion tip");
   const int n = static_cast<int>(t.vertex.size());
+  // Mirror twins have near-equal distance descriptors and near-equal bulk; a cow's nose and chin have
+  // descriptors 4.6% apart but 35% different bulk.
   std::vector<int> unpaired;
   for (int i = 0; i < n; ++i) {
     bool paired = false;
     for (int j = 0; j < n; ++j)
-      if (j != i && relative_error(t.descriptor[i], t.descriptor[j]) < o.pair_tolerance) paired = true;
+      if (j != i && relative_error(t.descriptor[i], t.descriptor[j]) < o.pair_tolerance &&
+          std::abs(std::log(t.bulk[i] / t.bulk[j])) < o.pair_bulk_tolerance)
+        paired = true;
     if (!paired) unpaired.push_back(i);
   }
+  const auto fixed = [](double x, int digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    return std::string(buf);
+  };
   if (unpaired.empty())
     return {t.vertex[0], "every tip has a mirror twin; took the tip of highest centricity (vertex " +
                              std::to_string(t.vertex[0]) + ")"};
-  int best = unpaired[0];
-  for (int i : unpaired)
-    if (t.bulk[i] > t.bulk[best]) best = i;
-  return {t.vertex[best], "vertex " + std::to_string(t.vertex[best]) + " is the bulkiest of " +
+  if (unpaired.size() == 1)
+    return {t.vertex[unpaired[0]], "vertex " + std::to_string(t.vertex[unpaired[0]]) +
+                                       " is the only protrusion tip without a mirror twin (of " + std::to_string(n) +
+                                       " tips)"};
+  // The two most prominent unpaired tips (highest persistence) are the ends of the body's axis, a head and a
+  // tail; low bumps on the axis (a cow's rump and udder, persistence 0.08-0.24 against the head's 0.57) are
+  // left out. Of the two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured
+  // on cow, horse, cat, lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface
+  // is 6-30% below the tail's (the Fox's bushy tail is even bulkier than its head, so bulk cannot decide).
+  std::sort(unpaired.begin(), unpaired.end(), [&](int a, int b) { return t.persistence[a] > t.persistence[b]; });
+  const int a = unpaired[0], b = unpaired[1];
+  const int best = t.mean_distance[a] <= t.mean_distance[b] ? a : b, other = best == a ? b : a;
+  return {t.vertex[best], "vertex " + std::to_string(t.vertex[best]) + " is the one nearer the body (mean geodesic " +
+                              "distance " + fixed(t.mean_distance[best], 3) + " against " +
+                              fixed(t.mean_distance[other], 3) + " x sqrt(area)) of the two most prominent of " +
                               std::to_string(unpaired.size()) + " protrusion tips without a mirror twin (of " +
-                              std::to_string(n) + " tips)"};
+                              std::to_string(n) + " tips): a head, not a tail"};
 }
 
 }  // namespace hskel

@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+
 #include "hskel/core/error.h"
 #include "hskel/synth/synthetic_figure.h"
+#include "hskel/eval/shared_datasets.h"
 #include "hskel/io/read_mesh.h"
+#include "hskel/mesh/closest_point.h"
 #include "test_support.h"
 #ifdef HSKEL_HAVE_CGAL
 #include "hskel/remesh/isotropic_remesh.h"
@@ -57,6 +62,33 @@ TEST(MapSource, HorseNoseOnRemeshedPoses) {
     EXPECT_LT(err, 0.03) << "pose " << k;  // measured 0.012-0.018; an ear is 0.16 away, a hoof 0.35+
   }
 }
+
+// The Fox's nose (its automatic source) mapped onto its Run frames, each remeshed to ~4000 triangles of its own,
+// checked against the same material point on the frame as posed (shared connectivity). Its ears are tips a
+// head's width from the nose; the trilateration can stop nearer an ear than the nose (on the benchmark's
+// triangulation of frame 2 it did, and the nearest tip, an ear, was taken: 0.168 off). Measured 0.003-0.020.
+TEST(MapSource, FoxNoseOnRemeshedRunFrames) {
+  HSKEL_REQUIRE_SHARED(glb, "gltf-rigged/Fox.glb");
+  const std::string data = std::filesystem::path(glb).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"fox-run"})[0];
+  const int nose = choose_source(pose_geometry(d.poses[0])).vertex;
+  auto remeshed = [&](size_t k) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 4000)) *
+                           (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
+    return isotropic_remesh(d.poses[k], o);
+  };
+  const Mesh ref = remeshed(0);
+  const int source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(nose).transpose());
+  const PoseGeometry gr = pose_geometry(ref);
+  const SourceMapper mapper(gr, source);
+  for (size_t k = 1; k < d.poses.size(); ++k) {
+    const Mesh pose = remeshed(k);
+    const SourceMatch m = mapper.map(pose_geometry(pose));
+    const double err = (pose.V().row(m.vertex) - d.poses[k].V().row(nose)).norm() / d.poses[k].bbox_diagonal();
+    EXPECT_LT(err, 0.03) << "frame " << k;
+  }
+}
 #endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
@@ -76,6 +108,26 @@ TEST(MapSource, AutomaticSourceIsTheHeadOfTheSymmetricFigure) {
   const double err = (pose.mesh.V().row(a.vertex) - pose.tips.row(0)).norm() / pose.mesh.bbox_diagonal();
   EXPECT_LT(err, 0.05) << a.reason;
   EXPECT_FALSE(a.reason.empty());
+}
+
+// The automatic source on the shared animals, against the hand-picked nose: each reference pose faces +z, so the
+// nose is the vertex of largest z. Before the head-or-tail rule the cow's source sat on its rump (the bulkiest
+// unpaired tip), the wolf's on its lower jaw and the Fox's on its bushy tail. Measured: cow 0.038 (the front of a
+// broad muzzle), horse 0.030, lion 0.006, wolf 0.006 of the diagonal. (The cat is not here: its nose is not a persistent tip and an ear is chosen, 0.13 off; see
+// docs/benchmarks.md.)
+TEST(MapSource, AutomaticSourceIsTheNoseOnTheSharedAnimals) {
+  for (const char* rel : {"hyperspectral-skinning-gt/cow-all/cow_clean.obj", "sumner-deftransfer/horse-poses/horse-poses.obj",
+                          "sumner-deftransfer/lion-poses/lion-reference.obj",
+                          "hyperspectral-skinning-gt/wolf-all/wolf_clean.obj"}) {
+    HSKEL_REQUIRE_SHARED(path, rel);
+    const Mesh m = read_mesh(path);
+    const PoseGeometry g = pose_geometry(m);
+    const AutoSource a = choose_source(g);
+    int nose = 0;
+    m.V().col(2).maxCoeff(&nose);
+    const double err = (m.V().row(a.vertex) - m.V().row(nose)).norm() / m.bbox_diagonal();
+    EXPECT_LT(err, 0.05) << rel << ": " << a.reason;
+  }
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 //                descriptors and their bulk (area near the tip);
 //   source       trilaterated: the pose vertex whose geodesic distances to the matched far tips (feet, tail)
 //                best reproduce the reference source's (trimmed least squares); a source on a tip (the nose)
-//                then snaps to the pose tip within 2 x tip_snap of that vertex.
+//                then snaps to the pose tip, within head_radius of that vertex, whose descriptor is nearest
+//                the source's.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
 #pragma once
 
@@ -26,8 +27,9 @@ struct MapSourceOptions {
   double tip_persistence = 0.04;  // relative persistence of a tip of the centricity
   int quantiles = 24;             // descriptor length
   double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip
-  double pair_tolerance = 0.04;   // choose_source: relative descriptor difference of mirror tips
-  double head_radius = 0.15;      // choose_source: neighbourhood radius / sqrt(area)
+  double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips
+  double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area)
+  double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio of mirror tips
   bool is_valid(std::string* why) const;
 };
 
@@ -63,10 +65,11 @@ struct AutoSource {
 };
 
 // Chooses a source automatically (the paper's one manual step). Tips whose descriptor has a near twin
-// (relative difference below pair_tolerance) are mirror images of each other (paired feet, hands, ears);
-// the unpaired tips lie on the intrinsic symmetry plane (nose, tail tip, top of a head). Of these, the one
-// with the most surface within head_radius x sqrt(area) is chosen: a head is bulkier than a tail tip.
-// Falls back to the tip of highest centricity when every tip is paired.
+// (relative difference below pair_tolerance, bulk within pair_bulk_tolerance) are mirror images of each other
+// (paired feet, hands, ears); the unpaired tips lie on the intrinsic symmetry plane (nose, tail tip, top of a
+// head). The only unpaired tip is chosen; of several, the two most persistent are the ends of the body's axis
+// (head and tail) and the one of lower mean geodesic distance is chosen: a tail reaches farther from the body
+// than a head. Falls back to the tip of highest centricity when every tip is paired.
 AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& options = {});
 
 }  // namespace hskel
