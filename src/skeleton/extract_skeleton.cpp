@@ -373,14 +373,34 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     const double step = options.limb_section_step * std::sqrt(geo[R].area);
     std::vector<int> limbs;
     for (int b = 0; b < NB; ++b)
-      if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0 && !corr[b].empty()) limbs.push_back(b);
+      if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0) limbs.push_back(b);
     for (int b : limbs) sections[b].resize(N);
+    // A limb whose branch of f is too short to hold an isocurve common to every pose (a short arm splitting off
+    // near its hand) borrows its split saddle's distance from its mirror twin: twins' sections share distances.
+    // Twins as for joint sharing below: one symmetry group, descriptors within mirror_tolerance.
+    std::vector<int> twin(NB, -1);
+    for (int b : limbs) {
+      double best = options.mirror_tolerance;
+      for (int c : limbs) {
+        const int eb = keep[b][0], ec = keep[c][0];
+        if (c == b || res.constraints[eb].symmetry_group != res.constraints[ec].symmetry_group) continue;
+        const Eigen::VectorXd& x = ref_ext.descriptor[eb];
+        const Eigen::VectorXd& y = ref_ext.descriptor[ec];
+        const double err = (x - y).norm() / std::max(y.norm(), 1e-300);
+        if (err < best) best = err, twin[b] = c;
+      }
+    }
+    auto saddle_distance = [&](int k, int b) {
+      const int from = !corr[b].empty() ? b : twin[b] >= 0 && !corr[twin[b]].empty() ? twin[b] : -1;
+      if (from < 0) return std::numeric_limits<double>::quiet_NaN();
+      return field_on_curve(*poses[k], extremity_distance(k, keep[from][0]), *corr[from][0].curve[k]).max;
+    };
     std::vector<std::vector<Isocurve>> source_sections(N);
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs) {
         const Eigen::VectorXd& d = extremity_distance(k, keep[b][0]);
         // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there.
-        const double saddle = field_on_curve(*poses[k], d, *corr[b][0].curve[k]).max;
+        const double saddle = saddle_distance(k, b);
         const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
         std::vector<Isocurve> sec = limb_sections(*poses[k], d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
                                                   geo[k].ops.gaussian_curvature);

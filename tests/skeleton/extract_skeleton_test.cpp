@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "hskel/core/error.h"
+#include "hskel/eval/shared_datasets.h"
 #include "hskel/eval/skeleton_metrics.h"
 #include "hskel/synth/synthetic_figure.h"
 #include "test_support.h"
@@ -241,6 +244,35 @@ TEST(ExtractSkeleton, AutomaticSourceWhenNoneGiven) {
   const SyntheticPose& p1 = run.fig.poses[1];
   const double err1 = (p1.mesh.V().row(r.poses[1].source_vertex) - p1.tips.row(0)).norm() / p1.mesh.bbox_diagonal();
   EXPECT_LT(err1, 0.07);  // mapped onto the head of pose 1 (a hand or foot is 0.3+ away)
+}
+
+// Mirror twins carry the same joints. Cheburashka's right arm splits off f's body branch so near its hand that
+// no isocurve of f on it is common to all 12 poses; it now borrows its split saddle from the left arm, and both
+// arms get limb sections and an elbow (before: the right arm was one bone, its elbow 0.12 of the diagonal from
+// any joint). Every tip's chain up to its junction must have a twin of the same length: the shape has three twin
+// pairs (feet, arms, ears) and no unpaired tip besides the face, the source.
+TEST(ExtractSkeleton, MirrorTwinsCarryTheSameJointsOnCheburashka) {
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  std::vector<const Mesh*> poses;
+  for (const Mesh& m : d.poses) poses.push_back(&m);
+  const ExtractResult r = extract_skeleton(poses, d.source_vertex);
+  std::vector<int> children(r.joints.size(), 0);
+  for (const ExtractedJoint& j : r.joints)
+    if (j.parent >= 0) ++children[j.parent];
+  std::map<int, int> chains;  // chain length -> number of tips
+  int tips = 0;
+  for (size_t j = 0; j < r.joints.size(); ++j) {
+    if (r.joints[j].kind != "tip") continue;
+    ++tips;
+    int length = 0;
+    for (int x = static_cast<int>(j); x >= 0 && children[x] <= 1 && r.joints[x].kind != "root"; x = r.joints[x].parent)
+      ++length;
+    ++chains[length];
+  }
+  EXPECT_EQ(tips, 6);
+  for (const auto& [length, count] : chains) EXPECT_EQ(count % 2, 0) << count << " tip chain(s) of " << length << " joints";
 }
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {
