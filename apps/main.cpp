@@ -226,6 +226,9 @@ int main(int argc, char** argv) {
   extract->add_option("--junction-merge", x_opts.junction_merge,
                       "Junctions closer than this many body radii are one joint")
       ->capture_default_str();
+  extract->add_option("--junction-reach", x_opts.junction_reach,
+                      "A junction moves at most this many body radii from its Reeb node to where the axes meet")
+      ->capture_default_str();
   extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
       ->capture_default_str();
   extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();

@@ -124,6 +124,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                   {"limb_section_step", o.limb_section_step},
                   {"limb_growth", o.limb_growth},
                   {"junction_merge", o.junction_merge},
+                  {"junction_reach", o.junction_reach},
                   {"lambda", o.fit.lambda},
                   {"max_extremity_mismatch", o.max_extremity_mismatch}};
   std::ofstream out(path);

@@ -171,6 +171,7 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
     return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
   if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
+  if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -700,7 +701,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       std::vector<Axis> axes{stretch_axis(b, k, true)};
       for (int c = 0; c < NB; ++c)
         if (effective_parent(c) == b) axes.push_back(stretch_axis(c, k, false));
-      js.position[k] = meeting_point(axes, js.position[k], 0.1);
+      // Nearly parallel axes (legs hanging below a spine) meet anywhere along them: the meeting point is
+      // trusted only within junction_reach body radii of the junction's Reeb node.
+      const Eigen::Vector3d prior = js.position[k];
+      const Eigen::Vector3d step = meeting_point(axes, prior, 0.1) - prior;
+      const double reach = options.junction_reach * (axes[0].valid ? axes[0].radius : 0.0);
+      js.position[k] = prior + (step.norm() > reach ? step * (reach / step.norm()) : step);
     }
   }
   for (auto& js : spec) {

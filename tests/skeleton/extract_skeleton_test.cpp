@@ -104,10 +104,11 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
               "mean error %.4f diag, worst %.4f\n",
               r.joints.size(), static_cast<long>(truth_joints(run.fig, 0).rows()), required.size(), cd, found,
               needed, err, worst);
-  // Issue 3 asks for every true joint and a mean error under 2% of the diagonal. Measured: 78 of the 80
-  // (16 per pose) within 5%, mean error 0.009, CD-J2J 0.011; the two missed are the chest junction in the
-  // two poses whose spine bends most (0.051 from the chest, halfway to the neck joint 0.1 above it).
-  EXPECT_GE(found, needed - 2);
+  // Issue 3 asks for every true joint and a mean error under 2% of the diagonal. Measured: all 80 (16 per pose)
+  // within 5%, mean error 0.0073, worst 0.027, CD-J2J 0.0085. (Before junctions were held within junction_reach
+  // of their Reeb node and lambda was raised to 1: 78 of 80, the chest junction 0.051 off in the two poses whose
+  // spine bends most.)
+  EXPECT_EQ(found, needed);
   EXPECT_LT(err, 0.02);
   EXPECT_LT(cd, 0.02);
 }

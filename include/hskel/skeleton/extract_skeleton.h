@@ -69,6 +69,10 @@ struct ExtractOptions {
   // An inner branch whose two junctions are closer than junction_merge times the body's radius there (the
   // local radius of the parent branch's last isocurve) is collapsed: its junctions are one joint.
   double junction_merge = 1.0;
+  // A junction sits where its branches' axes meet, but at most junction_reach times the body's radius from its
+  // Reeb-graph node: axes nearly parallel (legs below a spine) meet anywhere along them. Measured on the
+  // synthetic figure: junction errors before refinement 0.012-0.059 -> 0.003-0.03 of the diagonal.
+  double junction_reach = 0.75;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
   // Leaf branches of one symmetry group share their joints only when their extremities' geodesic-distance

@@ -29,8 +29,11 @@ struct FitJointsInput {
 
 struct FitJointsOptions {
   // Weight of the term keeping joints near the Reeb-graph initialisation, relative to the data term
-  // (both in squared lengths).
-  double lambda = 0.1;
+  // (both in squared lengths). The data term barely resists a chain drifting sideways in every pose alike (a
+  // horse's neck drifted 0.09 off the midplane at 0.1); measured with junction_reach: 0.1 -> 1 lowers the
+  // triangulation invariance of the shared sets by 0.1-0.7% of the diagonal and the synthetic figure's mean
+  // joint error 0.0085 -> 0.0073.
+  double lambda = 1.0;
   int max_iterations = 100;
   // Stop when an iteration lowers the cost by less than this fraction (Ceres function_tolerance).
   double function_tolerance = 1e-4;
