@@ -101,6 +101,30 @@ SkeletonTree skeleton_tree(const ReebGraph& g, int source_vertex, const std::vec
     kept.push_back(std::move(sb));
   }
   t.branches = std::move(kept);
+  // A branch left with a single child once the unlabelled spurs are gone (a small maximum off the neck, a
+  // boundary loop's saddle on the head) continues into that child: one branch, whose far end is the child's.
+  // Kept apart, the first piece carried the leaf set and ended at the spur's saddle, so the junction of the
+  // limbs below sat there (measured: the wolf's shoulders' junction on its head, 0.1 of the diagonal off).
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t b = 0; b < t.branches.size() && !merged; ++b) {
+      int only = -1, count = 0;
+      for (size_t c = 0; c < t.branches.size(); ++c)
+        if (t.branches[c].parent == static_cast<int>(b)) only = static_cast<int>(c), ++count;
+      if (count != 1) continue;
+      SkeletonBranch& pb = t.branches[b];
+      const SkeletonBranch& cb = t.branches[only];
+      pb.nodes.insert(pb.nodes.end(), cb.nodes.begin() + (cb.nodes.front() == pb.nodes.back() ? 1 : 0),
+                      cb.nodes.end());
+      pb.leaves = cb.leaves;
+      for (auto& x : t.branches)
+        if (x.parent == only) x.parent = static_cast<int>(b);
+      t.branches.erase(t.branches.begin() + only);
+      for (auto& x : t.branches)
+        if (x.parent > only) --x.parent;
+      merged = true;
+    }
+  }
   return t;
 }
 
