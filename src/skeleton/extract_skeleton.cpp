@@ -707,7 +707,6 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       const Eigen::Vector3d step = meeting_point(axes, prior, 0.1) - prior;
       const double reach = options.junction_reach * (axes[0].valid ? axes[0].radius : 0.0);
       js.position[k] = prior + (step.norm() > reach ? step * (reach / step.norm()) : step);
-      if (getenv("HSKEL_DBG") && k == 0) std::fprintf(stderr, "junction of branch %d: prior (%.3f %.3f %.3f) meet (%.3f %.3f %.3f) reach %.3f final (%.3f %.3f %.3f) axes %zu\n", b, prior[0], prior[1], prior[2], (prior+step)[0], (prior+step)[1], (prior+step)[2], reach, js.position[k][0], js.position[k][1], js.position[k][2], axes.size());
     }
   }
   for (auto& js : spec) {
