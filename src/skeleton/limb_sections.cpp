@@ -43,9 +43,18 @@ std::vector<Isocurve> limb_sections(const Mesh& mesh, const Eigen::VectorXd& tip
 }
 
 int cap_section(const std::vector<Isocurve>& sections, double step) {
-  int j = 0;
-  while (j < static_cast<int>(sections.size()) && (j + 1) * step < 0.25 * sections[j].length) ++j;
-  return j;
+  const int n = static_cast<int>(sections.size());
+  int best = n;
+  double best_ratio = 0.9;  // a rim within 10% of a hemisphere's, else none
+  for (int j = 0; j < n; ++j) {
+    if (!(sections[j].length > 0.0)) break;
+    const double ratio = (j + 1) * step / (0.25 * sections[j].length);
+    if (ratio >= 1.0) return j;
+    // Only a peak counts as the rim of a flat cap: the ratio falling again after it.
+    if (ratio > best_ratio) best_ratio = ratio, best = j;
+  }
+  if (best < n && best + 1 < n && sections[best + 1].length > 0.0) return best;
+  return n;
 }
 
 CurveFieldStats field_on_curve(const Mesh& mesh, const Eigen::VectorXd& field, const Isocurve& curve) {

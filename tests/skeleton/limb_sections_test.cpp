@@ -72,6 +72,24 @@ TEST(LimbSections, CapRimIsAQuarterCircleFromThePole) {
   EXPECT_NEAR((c.sections[j].center - Eigen::Vector3d(0.0, 0.0, 1.0)).norm(), 0.0, 0.03);
 }
 
+// The rim's rule on section lengths alone (distance (j + 1) * step, ratio = distance / (length / 4)).
+TEST(LimbSections, CapRimOfAFlatCapIsItsPeak) {
+  auto sections_with_ratios = [](const std::vector<double>& ratio) {
+    std::vector<Isocurve> s(ratio.size());
+    for (size_t j = 0; j < ratio.size(); ++j) s[j].length = ratio[j] > 0.0 ? 4.0 * (j + 1) / ratio[j] : 0.0;
+    return s;
+  };
+  // A hemisphere-like cap: the first section at ratio 1.
+  EXPECT_EQ(cap_section(sections_with_ratios({0.6, 0.8, 0.95, 1.02, 1.1}), 1.0), 3);
+  // A flat cap (a lion's head from its nose): the ratio peaks at 0.99 and falls; its peak is the rim.
+  EXPECT_EQ(cap_section(sections_with_ratios({0.6, 0.8, 0.97, 0.99, 0.97, 0.95}), 1.0), 3);
+  // Still rising at the last section, or never within 10% of a rim: none.
+  EXPECT_EQ(cap_section(sections_with_ratios({0.6, 0.8, 0.9, 0.95}), 1.0), 4);
+  EXPECT_EQ(cap_section(sections_with_ratios({0.6, 0.8, 0.85, 0.8}), 1.0), 4);
+  // Sections past the far end (length 0) end the search.
+  EXPECT_EQ(cap_section(sections_with_ratios({0.6, 0.95, 0.0, 0.0}), 1.0), 4);
+}
+
 TEST(LimbSections, FieldOnCurveInterpolatesAlongEdges) {
   const CapsuleSections& c = capsule_sections();
   const Isocurve& s = c.sections[60];

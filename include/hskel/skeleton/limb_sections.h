@@ -35,7 +35,8 @@ std::vector<Isocurve> limb_sections(const Mesh& mesh, const Eigen::VectorXd& tip
 // The index of the cap's rim among sections from limb_sections(): the first section j (at distance
 // (j + 1) * step) with (j + 1) * step >= pi/2 * its radius (= length / 4). On a hemispherical cap of radius r
 // that is the rim, at pi/2 r from the pole, whose centre is the centre of the tip's sphere: where the bone ends.
-// sections.size() when there is none.
+// When no section gets there but one comes within 10% (a cap flatter than a hemisphere: a lion's head seen from
+// its nose peaks at 0.99), the one nearest; sections.size() when there is none.
 int cap_section(const std::vector<Isocurve>& sections, double step);
 
 // A per-vertex field interpolated at a curve's points (linearly along their edges): the mean and the largest
