@@ -163,6 +163,8 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (!(pair_tolerance >= 0.0)) return fail("pair_tolerance must be >= 0");
   if (!(head_radius > 0.0)) return fail("head_radius must be > 0");
   if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
+  if (refine_samples < 0 || refine_samples > 1000) return fail("refine_samples must be in [0, 1000]");
+  if (!(refine_radius > 0.0)) return fail("refine_radius must be > 0");
   return true;
 }
 
@@ -246,6 +248,45 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     if (fit < best_fit) best_fit = fit, vertex = x;
   }
   if (vertex < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
+  // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
+  // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
+  // refine_samples vertices spread by farthest-point sampling are scored by their shape (descriptor and bulk)
+  // against the source's, then again within a third of the radius around the best.
+  if (o.refine_samples > 0) {
+    double radius = o.refine_radius * pscale;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < 2; ++round, radius /= 3.0) {
+      const Eigen::VectorXd dv = pose.geodesic->distance({vertex});
+      std::vector<int> ball;
+      for (int x = 0; x < pm.num_vertices(); ++x)
+        if (dv[x] < radius) ball.push_back(x);
+      std::vector<int> samples{vertex};
+      std::vector<double> nearest(ball.size());
+      for (size_t i = 0; i < ball.size(); ++i) nearest[i] = (pm.V().row(ball[i]) - pm.V().row(vertex)).squaredNorm();
+      while (static_cast<int>(samples.size()) < o.refine_samples && !ball.empty()) {
+        size_t far = 0;
+        for (size_t i = 1; i < ball.size(); ++i)
+          if (nearest[i] > nearest[far]) far = i;
+        if (!(nearest[far] > 0.0)) break;
+        samples.push_back(ball[far]);
+        for (size_t i = 0; i < ball.size(); ++i)
+          nearest[i] = std::min(nearest[i], (pm.V().row(ball[i]) - pm.V().row(ball[far])).squaredNorm());
+      }
+      int best = vertex;
+      double start_cost = best_cost, found_cost = best_cost;
+      for (int x : samples) {
+        const PointShape sx = point_shape(pose, x == vertex ? dv : pose.geodesic->distance({x}), o);
+        const double c = shape_cost(sx.descriptor, sx.bulk, sx.fine_bulk, source_shape);
+        if (x == vertex && round == 0) start_cost = c;
+        if (c < found_cost) found_cost = c, best = x;
+      }
+      // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
+      // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
+      // samba sources 0.01 -> 0.03 off).
+      if (found_cost < (round == 0 ? 0.8 : 1.0) * start_cost) vertex = best, best_cost = found_cost;
+      else break;
+    }
+  }
   // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
   // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
   // source's tip; the trilaterated vertex itself stays in the running, and the one whose shape (descriptor and

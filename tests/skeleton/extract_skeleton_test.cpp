@@ -113,12 +113,12 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
   EXPECT_LT(cd, 0.02);
 }
 
-// KNOWN DEFECT (issue 3), disabled so that main stays green: end to end, pose 3 of this figure still has its arms
-// swapped. The orientation test itself holds on exact sources (MatchExtremities.MirrorOrientationKeepsItsSign...);
-// here the source mapped onto pose 3 is 0.054 off the head's tip, which moves the small ball the orientation is
-// read in. Over 16 figures, 13 of 224 constraint-poses are on the wrong side (65 with the orientation read at a
-// fixed half of the limbs' distance from the source). A more accurate source mapping should enable this test.
-TEST(ExtractSkeleton, DISABLED_MirrorTwinsKeepTheirSideInEveryPose) {
+// Mirror twins keep their side in every pose, end to end. Until the mapped source was refined by its shape
+// (map_source.h), pose 3 of this figure had its arms swapped: the source it got was 0.03-0.05 of the diagonal off
+// the head's tip, which moved the small ball the orientation is read in. Over 16 figures (8 seeds, 3 and 4 limbs,
+// 5 poses) 3 of 224 constraint-poses are now on the wrong side (13 before the refinement, 65 with the orientation
+// read at a fixed half of the limbs' distance from the source).
+TEST(ExtractSkeleton, MirrorTwinsKeepTheirSideInEveryPose) {
   // Left and right limbs have identical geodesic descriptors; the orientation test must settle them. The figure's
   // tips are known per limb in every pose, so every pose's constraint i must sit on the limb it sits on in the
   // reference (several of these poses need a mirror swap after the assignment).

@@ -8,9 +8,10 @@
 //   tip match    reference tips matched one-to-one to the pose's tips by their mutual geodesic distances, their
 //                descriptors and their bulk (area near the tip);
 //   source       trilaterated: the pose vertex whose geodesic distances to the matched far tips (feet, tail)
-//                best reproduce the reference source's (trimmed least squares); a source on a tip (the nose)
-//                then snaps to the pose tip, within head_radius of that vertex, whose descriptor is nearest
-//                the source's.
+//                best reproduce the reference source's (trimmed least squares), refined within refine_radius
+//                to the sampled vertex whose descriptor and bulk are nearest the source's; a source on a tip (the
+//                nose) then snaps to the pose tip (within head_radius of that vertex, or matched to the source's
+//                tip) whose descriptor and bulk are nearer the source's than the vertex's own.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
 #pragma once
 
@@ -30,6 +31,8 @@ struct MapSourceOptions {
   double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips
   double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area)
   double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio of mirror tips
+  int refine_samples = 16;         // the mapped source is refined by shape among this many vertices (0: off)
+  double refine_radius = 0.05;     // ... within this geodesic radius / sqrt(area), then within a third of it
   bool is_valid(std::string* why) const;
 };
 
