@@ -396,12 +396,26 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (from < 0) return std::numeric_limits<double>::quiet_NaN();
       return field_on_curve(*poses[k], extremity_distance(k, keep[from][0]), *corr[from][0].curve[k]).max;
     };
+    // The split saddle's distance from the tip is intrinsic, so the same in every pose up to noise; the median
+    // over the poses, because one pose's first isocurve of f can sit far nearer the tip (measured: a remeshed
+    // wolf's leg, 1.87 against 2.51-2.80 in the other six poses), and the sections' count is the poses' minimum.
+    std::vector<double> saddle_of(NB, std::numeric_limits<double>::quiet_NaN());
+    for (int b : limbs) {
+      std::vector<double> all;
+      for (int k = 0; k < N; ++k) {
+        const double v = saddle_distance(k, b);
+        if (std::isfinite(v)) all.push_back(v);
+      }
+      if (all.empty()) continue;
+      std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+      saddle_of[b] = all[all.size() / 2];
+    }
     std::vector<std::vector<Isocurve>> source_sections(N);
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs) {
         const Eigen::VectorXd& d = extremity_distance(k, keep[b][0]);
         // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there.
-        const double saddle = saddle_distance(k, b);
+        const double saddle = saddle_of[b];
         const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
         std::vector<Isocurve> sec = limb_sections(*poses[k], d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
                                                   geo[k].ops.gaussian_curvature);
