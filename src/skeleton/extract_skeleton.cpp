@@ -362,6 +362,35 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
   }
 
+  // Symmetric leaf branches share their joints (stage 6) and their split saddle when one has none (5b): their
+  // extremities share a symmetry group (equal geodesic distance to the source) AND are mirror twins, with
+  // near-equal geodesic-distance descriptors on the reference. The distance to the source alone groups a horse's
+  // tail with its hind legs (2.17 vs 2.15-2.16), and legs' joints copied onto the tail (and back) were most of
+  // the extra joints on remeshed poses.
+  std::vector<int> sym_class(NB, -1);
+  {
+    std::map<int, std::vector<int>> by_group;
+    for (int b = 0; b < NB; ++b)
+      if (keep[b].size() == 1) by_group[res.constraints[keep[b][0]].symmetry_group].push_back(b);
+    int c = 0;
+    for (const auto& [g, members] : by_group) {
+      std::vector<int> firsts;  // first member of each class of this group
+      for (int b : members) {
+        int cls = -1;
+        for (int f : firsts) {
+          const Eigen::VectorXd& a = ref_ext.descriptor[keep[b][0]];
+          const Eigen::VectorXd& d = ref_ext.descriptor[keep[f][0]];
+          const double err = (a - d).norm() / std::max(d.norm(), 1e-300);
+          reporter.debug("mirror test: branches " + std::to_string(b) + " and " + std::to_string(f) +
+                         ": descriptor difference " + std::to_string(err));
+          if (cls < 0 && err < options.mirror_tolerance) cls = sym_class[f];
+        }
+        if (cls < 0) cls = c++, firsts.push_back(b);
+        sym_class[b] = cls;
+      }
+    }
+  }
+
   // 5b. Leaf branches: limb sections (limb_sections.h) replace the isocurves of f, from the farthest point of
   // the branch's first isocurve from the tip (the split saddle, where the limb meets the body) to the tip's cap
   // (the first section pi/2 local radii from the tip: a hemispherical cap's rim, around the centre of the
@@ -377,22 +406,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0) limbs.push_back(b);
     for (int b : limbs) sections[b].resize(N);
     // A limb whose branch of f is too short to hold an isocurve common to every pose (a short arm splitting off
-    // near its hand) borrows its split saddle's distance from its mirror twin: twins' sections share distances.
-    // Twins as for joint sharing below: one symmetry group, descriptors within mirror_tolerance.
-    std::vector<int> twin(NB, -1);
-    for (int b : limbs) {
-      double best = options.mirror_tolerance;
-      for (int c : limbs) {
-        const int eb = keep[b][0], ec = keep[c][0];
-        if (c == b || res.constraints[eb].symmetry_group != res.constraints[ec].symmetry_group) continue;
-        const Eigen::VectorXd& x = ref_ext.descriptor[eb];
-        const Eigen::VectorXd& y = ref_ext.descriptor[ec];
-        const double err = (x - y).norm() / std::max(y.norm(), 1e-300);
-        if (err < best) best = err, twin[b] = c;
-      }
-    }
+    // near its hand) borrows its split saddle's distance from a mirror twin: twins' sections share distances.
     auto saddle_distance = [&](int k, int b) {
-      const int from = !corr[b].empty() ? b : twin[b] >= 0 && !corr[twin[b]].empty() ? twin[b] : -1;
+      int from = corr[b].empty() ? -1 : b;
+      for (int c = 0; c < NB && from < 0; ++c)
+        if (c != b && sym_class[b] >= 0 && sym_class[c] == sym_class[b] && !corr[c].empty()) from = c;
       if (from < 0) return std::numeric_limits<double>::quiet_NaN();
       return field_on_curve(*poses[k], extremity_distance(k, keep[from][0]), *corr[from][0].curve[k]).max;
     };
@@ -521,33 +539,6 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (size_t t = 0; t < corr[b].size(); ++t)
       res.branch_profile[b].push_back({corr[b][t].value, arc[b][t], Dsm[b][t], Asm[b][t],
                                        score[b][t], corr[b][t].curve[R]->center});
-  // Symmetric leaf branches share their joints: their extremities share a symmetry group (equal geodesic
-  // distance to the source) AND are mirror twins, with near-equal geodesic-distance descriptors on the reference.
-  // The distance to the source alone groups a horse's tail with its hind legs (2.17 vs 2.15-2.16), and legs'
-  // joints copied onto the tail (and back) were most of the extra joints on remeshed poses.
-  std::vector<int> sym_class(NB, -1);
-  {
-    std::map<int, std::vector<int>> by_group;
-    for (int b = 0; b < NB; ++b)
-      if (keep[b].size() == 1) by_group[res.constraints[keep[b][0]].symmetry_group].push_back(b);
-    int c = 0;
-    for (const auto& [g, members] : by_group) {
-      std::vector<int> firsts;  // first member of each class of this group
-      for (int b : members) {
-        int cls = -1;
-        for (int f : firsts) {
-          const Eigen::VectorXd& a = ref_ext.descriptor[keep[b][0]];
-          const Eigen::VectorXd& d = ref_ext.descriptor[keep[f][0]];
-          const double err = (a - d).norm() / std::max(d.norm(), 1e-300);
-          reporter.debug("mirror test: branches " + std::to_string(b) + " and " + std::to_string(f) +
-                         ": descriptor difference " + std::to_string(err));
-          if (cls < 0 && err < options.mirror_tolerance) cls = sym_class[f];
-        }
-        if (cls < 0) cls = c++, firsts.push_back(b);
-        sym_class[b] = cls;
-      }
-    }
-  }
   std::vector<std::vector<int>> candidates(NB);  // uniform indices of joints per branch
   std::set<int> done_class;
   for (int b = 0; b < NB; ++b) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <sstream>
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/persistent_maxima.h"
@@ -37,19 +39,18 @@ PointShape point_shape(const PoseGeometry& g, const Eigen::VectorXd& distance, c
   return p;
 }
 
-// Dissimilarity of two points' shapes: the descriptor's relative error plus the log-ratios of the bulks.
-double shape_cost(const Eigen::VectorXd& descriptor, double bulk, double fine_bulk, const PointShape& ref) {
-  return relative_error(descriptor, ref.descriptor) +
-         std::abs(std::log(std::max(bulk, 1e-12) / std::max(ref.bulk, 1e-12))) +
-         std::abs(std::log(std::max(fine_bulk, 1e-12) / std::max(ref.fine_bulk, 1e-12)));
+// Dissimilarity of a point's shape to a reference point's: the descriptor's relative error plus the log-ratios of
+// the bulks.
+double shape_cost(const PointShape& p, const PointShape& ref) {
+  return relative_error(p.descriptor, ref.descriptor) +
+         std::abs(std::log(std::max(p.bulk, 1e-12) / std::max(ref.bulk, 1e-12))) +
+         std::abs(std::log(std::max(p.fine_bulk, 1e-12) / std::max(ref.fine_bulk, 1e-12)));
 }
 
 struct Tips {
   std::vector<int> vertex;
   std::vector<Eigen::VectorXd> distance;    // geodesic distance field from each tip
-  std::vector<Eigen::VectorXd> descriptor;  // its quantiles
-  std::vector<double> bulk;                 // area within head_radius x sqrt(area) of the tip / area
-  std::vector<double> fine_bulk;            // the same within head_radius / 3 (an ear against a muzzle)
+  std::vector<PointShape> shape;            // its descriptor and bulk (the fine bulk tells an ear from a muzzle)
   std::vector<double> persistence;          // of the tip as a maximum of the centricity, relative
   std::vector<double> mean_distance;        // area-weighted mean geodesic distance from the tip / sqrt(area)
 };
@@ -78,10 +79,7 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
     t.vertex.push_back(mx.vertex);
     t.persistence.push_back(mx.persistence);
     t.distance.push_back(g.geodesic->distance({mx.vertex}));
-    const PointShape shape = point_shape(g, t.distance.back(), o);
-    t.descriptor.push_back(shape.descriptor);
-    t.bulk.push_back(shape.bulk);
-    t.fine_bulk.push_back(shape.fine_bulk);
+    t.shape.push_back(point_shape(g, t.distance.back(), o));
     double mean = 0.0;
     for (int v = 0; v < m.num_vertices(); ++v)
       if (std::isfinite(t.distance.back()[v])) mean += t.distance.back()[v] * g.ops.vertex_area[v];
@@ -117,7 +115,7 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
     for (int k = 0; k < nb; ++k) db(j, k) = B.distance[j][B.vertex[k]] / sb;
   for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j)
-      unary(i, j) = shape_cost(B.descriptor[j], B.bulk[j], B.fine_bulk[j], {A.descriptor[i], A.bulk[i], A.fine_bulk[i]});
+      unary(i, j) = shape_cost(B.shape[j], A.shape[i]);
   // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics by up to ~20% (measured:
   // nose to front hooves, a horse lowering its head), which a relative cost tolerates; the truncation keeps
   // one badly distorted pair from outweighing the rest.
@@ -252,40 +250,36 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
   // refine_samples vertices spread by farthest-point sampling are scored by their shape (descriptor and bulk)
   // against the source's, then again within a third of the radius around the best.
-  if (o.refine_samples > 0) {
-    double radius = o.refine_radius * pscale;
+  PointShape shape = point_shape(pose, pose.geodesic->distance({vertex}), o);
+  double cost = shape_cost(shape, source_shape);
+  double radius = o.refine_radius * pscale;
+  for (int round = 0; round < 2 && o.refine_samples > 0; ++round, radius /= 3.0) {
+    const Eigen::VectorXd dv = pose.geodesic->distance({vertex});
+    std::vector<int> ball;
+    for (int x = 0; x < pm.num_vertices(); ++x)
+      if (dv[x] < radius && x != vertex) ball.push_back(x);
+    std::vector<double> nearest(ball.size());
+    for (size_t i = 0; i < ball.size(); ++i) nearest[i] = (pm.V().row(ball[i]) - pm.V().row(vertex)).squaredNorm();
+    int best = vertex;
+    PointShape best_shape;
     double best_cost = std::numeric_limits<double>::infinity();
-    for (int round = 0; round < 2; ++round, radius /= 3.0) {
-      const Eigen::VectorXd dv = pose.geodesic->distance({vertex});
-      std::vector<int> ball;
-      for (int x = 0; x < pm.num_vertices(); ++x)
-        if (dv[x] < radius) ball.push_back(x);
-      std::vector<int> samples{vertex};
-      std::vector<double> nearest(ball.size());
-      for (size_t i = 0; i < ball.size(); ++i) nearest[i] = (pm.V().row(ball[i]) - pm.V().row(vertex)).squaredNorm();
-      while (static_cast<int>(samples.size()) < o.refine_samples && !ball.empty()) {
-        size_t far = 0;
-        for (size_t i = 1; i < ball.size(); ++i)
-          if (nearest[i] > nearest[far]) far = i;
-        if (!(nearest[far] > 0.0)) break;
-        samples.push_back(ball[far]);
-        for (size_t i = 0; i < ball.size(); ++i)
-          nearest[i] = std::min(nearest[i], (pm.V().row(ball[i]) - pm.V().row(ball[far])).squaredNorm());
-      }
-      int best = vertex;
-      double start_cost = best_cost, found_cost = best_cost;
-      for (int x : samples) {
-        const PointShape sx = point_shape(pose, x == vertex ? dv : pose.geodesic->distance({x}), o);
-        const double c = shape_cost(sx.descriptor, sx.bulk, sx.fine_bulk, source_shape);
-        if (x == vertex && round == 0) start_cost = c;
-        if (c < found_cost) found_cost = c, best = x;
-      }
-      // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
-      // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
-      // samba sources 0.01 -> 0.03 off).
-      if (found_cost < (round == 0 ? 0.8 : 1.0) * start_cost) vertex = best, best_cost = found_cost;
-      else break;
+    for (int n = 1; n < o.refine_samples && !ball.empty(); ++n) {  // the vertex itself is the first sample
+      size_t far = 0;
+      for (size_t i = 1; i < ball.size(); ++i)
+        if (nearest[i] > nearest[far]) far = i;
+      if (!(nearest[far] > 0.0)) break;
+      const int x = ball[far];
+      for (size_t i = 0; i < ball.size(); ++i)
+        nearest[i] = std::min(nearest[i], (pm.V().row(ball[i]) - pm.V().row(x)).squaredNorm());
+      PointShape sx = point_shape(pose, pose.geodesic->distance({x}), o);
+      const double c = shape_cost(sx, source_shape);
+      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx);
     }
+    // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
+    // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
+    // samba sources 0.01 -> 0.03 off).
+    if (!(best_cost < (round == 0 ? 0.8 : 1.0) * cost)) break;
+    vertex = best, shape = std::move(best_shape), cost = best_cost;
   }
   // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
   // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
@@ -296,7 +290,6 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // sources more than 3% of the diagonal off 22 -> 17, mean error 0.047 -> 0.039 (snapping to the nearest tip
   // within 2 tip_snap before). Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose
   // tip was tried: as many poses got worse as better.
-  const PointShape shape = point_shape(pose, pose.geodesic->distance({vertex}), o);
   int ref_tip = -1;
   double ref_tip_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < rt.vertex.size(); ++i)
@@ -306,13 +299,13 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     for (const auto& [ri, pj] : pairs)
       if (ri == ref_tip) matched = pj;
     int tip = -1;
-    double best_cost = shape_cost(shape.descriptor, shape.bulk, shape.fine_bulk, source_shape);
+    double best_cost = cost;
     for (size_t j = 0; j < pt.vertex.size(); ++j) {
       if (!(pt.distance[j][vertex] < o.head_radius * pscale) && static_cast<int>(j) != matched) continue;
-      const double c = shape_cost(pt.descriptor[j], pt.bulk[j], pt.fine_bulk[j], source_shape);
+      const double c = shape_cost(pt.shape[j], source_shape);
       if (c < best_cost) best_cost = c, tip = static_cast<int>(j);
     }
-    if (tip >= 0) return {pt.vertex[tip], relative_error(pt.descriptor[tip], source_shape.descriptor), "descriptor"};
+    if (tip >= 0) vertex = pt.vertex[tip], shape = pt.shape[tip];
   }
   return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
 }
@@ -333,16 +326,11 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   for (int i = 0; i < n; ++i) {
     bool paired = false;
     for (int j = 0; j < n; ++j)
-      if (j != i && relative_error(t.descriptor[i], t.descriptor[j]) < o.pair_tolerance &&
-          std::abs(std::log(t.bulk[i] / t.bulk[j])) < o.pair_bulk_tolerance)
+      if (j != i && relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
+          std::abs(std::log(t.shape[i].bulk / t.shape[j].bulk)) < o.pair_bulk_tolerance)
         paired = true;
     if (!paired) unpaired.push_back(i);
   }
-  const auto fixed = [](double x, int digits) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-    return std::string(buf);
-  };
   if (unpaired.empty())
     return {t.vertex[0], "every tip has a mirror twin; took the tip of highest centricity (vertex " +
                              std::to_string(t.vertex[0]) + ")"};
@@ -358,11 +346,12 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   std::sort(unpaired.begin(), unpaired.end(), [&](int a, int b) { return t.persistence[a] > t.persistence[b]; });
   const int a = unpaired[0], b = unpaired[1];
   const int best = t.mean_distance[a] <= t.mean_distance[b] ? a : b, other = best == a ? b : a;
-  return {t.vertex[best], "vertex " + std::to_string(t.vertex[best]) + " is the one nearer the body (mean geodesic " +
-                              "distance " + fixed(t.mean_distance[best], 3) + " against " +
-                              fixed(t.mean_distance[other], 3) + " x sqrt(area)) of the two most prominent of " +
-                              std::to_string(unpaired.size()) + " protrusion tips without a mirror twin (of " +
-                              std::to_string(n) + " tips): a head, not a tail"};
+  std::ostringstream why_this;
+  why_this << std::fixed << std::setprecision(3) << "vertex " << t.vertex[best]
+           << " is the one nearer the body (mean geodesic distance " << t.mean_distance[best] << " against "
+           << t.mean_distance[other] << " x sqrt(area)) of the two most prominent of " << unpaired.size()
+           << " protrusion tips without a mirror twin (of " << n << " tips): a head, not a tail";
+  return {t.vertex[best], why_this.str()};
 }
 
 }  // namespace hskel

@@ -228,5 +228,17 @@ TEST(SharedDatasets, GroundTruthSetsLoadWithTheirTruth) {
   EXPECT_EQ(horse.source_vertex, 5229);
 }
 
+// The gallop frames' nose is the rest pose's (same triangulation): the first frame's own largest z is a front hoof
+// reaching forward, far below the head.
+TEST(SharedDatasets, HorseGallopSourceIsTheNose) {
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-gallop");
+  const BenchmarkDataset gallop = load_shared_datasets(test::shared_data(""), {"horse-gallop"})[0];
+  EXPECT_EQ(gallop.source_vertex, 5229);
+  int largest_z = 0;
+  gallop.poses[0].V().col(2).maxCoeff(&largest_z);
+  const Eigen::RowVector3d nose = gallop.poses[0].V().row(gallop.source_vertex);
+  EXPECT_GT(nose.y() - gallop.poses[0].V()(largest_z, 1), 0.3 * gallop.poses[0].bbox_diagonal());
+}
+
 }  // namespace
 }  // namespace hskel

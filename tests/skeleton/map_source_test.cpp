@@ -112,8 +112,9 @@ TEST(MapSource, AutomaticSourceIsTheHeadOfTheSymmetricFigure) {
 
 // The automatic source on the shared animals, against the hand-picked nose: each reference pose faces +z, so the
 // nose is the vertex of largest z. Before the head-or-tail rule the cow's source sat on its rump (the bulkiest
-// unpaired tip), the wolf's on its lower jaw and the Fox's on its bushy tail. Measured: cow 0.038 (the front of a
-// broad muzzle), horse 0.030, lion 0.006, wolf 0.006 of the diagonal. (The cat is not here: its nose is not a persistent tip and an ear is chosen, 0.13 off; see
+// unpaired tip), the wolf's on its lower jaw (only 0.02 from its nose, so the wolf alone would not tell) and the
+// Fox's on its bushy tail. Measured: cow 0.038 (the front of a broad muzzle), horse 0.030, lion 0.006, wolf 0.006
+// of the diagonal; the cow's rump was 0.6 away. (The cat is not here: its nose is not a persistent tip and an ear is chosen, 0.13 off; see
 // docs/benchmarks.md.)
 TEST(MapSource, AutomaticSourceIsTheNoseOnTheSharedAnimals) {
   for (const char* rel : {"hyperspectral-skinning-gt/cow-all/cow_clean.obj", "sumner-deftransfer/horse-poses/horse-poses.obj",

@@ -71,7 +71,7 @@ struct ExtractOptions {
   double junction_merge = 1.0;
   // A junction sits where its branches' axes meet, but at most junction_reach times the body's radius from its
   // Reeb-graph node: axes nearly parallel (legs below a spine) meet anywhere along them. Measured on the
-  // synthetic figure: junction errors before refinement 0.012-0.059 -> 0.003-0.03 of the diagonal.
+  // synthetic figure (5 poses): chest and pelvis before refinement 0.012-0.059 -> 0.002-0.020 of the diagonal.
   double junction_reach = 0.75;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
