@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
                       "Limb sections go past the split saddle while their radius grows by less than this")
       ->capture_default_str();
   extract->add_option("--junction-merge", x_opts.junction_merge,
-                      "Junctions closer than this many body radii are one joint")
+                      "Junctions less than this many body radii apart along the body's axis are one joint")
       ->capture_default_str();
   extract->add_option("--junction-reach", x_opts.junction_reach,
                       "A junction moves at most this many body radii from its Reeb node to where the axes meet")

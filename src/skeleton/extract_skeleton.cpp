@@ -587,8 +587,21 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   for (int b = 0; b < NB; ++b) {
     const int p = trees[R].branches[b].parent;
     if (p < 0 || is_leaf[b] || corr[p].empty()) continue;
-    const auto& nodes = trees[R].branches[b].nodes;
-    const double length = (node_position(res.reeb[R], nodes.front()) - node_position(res.reeb[R], nodes.back())).norm();
+    // The branch's length along its axis (through its isocurves' centres), median over the poses: its Reeb
+    // nodes are saddle vertices on the surface, which on a short belly lie close below the body's axis
+    // (measured: a cow's armpit and groin saddles 42 apart on a body of radius 48, its chest and pelvis 95).
+    std::vector<double> lengths(N, 0.0);
+    for (int k = 0; k < N; ++k) {
+      const Eigen::Vector3d* last = nullptr;
+      for (int n : trees[k].branches[b].nodes) {
+        if (res.reeb[k].nodes[n].kind != ReebNodeKind::isocurve) continue;
+        const Eigen::Vector3d& c = curve_of(res.reeb[k], n).center;
+        if (last) lengths[k] += (c - *last).norm();
+        last = &c;
+      }
+    }
+    std::nth_element(lengths.begin(), lengths.begin() + N / 2, lengths.end());
+    const double length = lengths[N / 2];
     const double radius = corr[p].back().curve[R]->length / (2.0 * M_PI);
     collapsed[b] = length < options.junction_merge * radius;
     if (collapsed[b])

@@ -276,6 +276,40 @@ TEST(ExtractSkeleton, MirrorTwinsCarryTheSameJointsOnCheburashka) {
   for (const auto& [length, count] : chains) EXPECT_EQ(count % 2, 0) << count << " tip chain(s) of " << length << " joints";
 }
 
+TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
+  // The cow's armpit and groin saddles are 42 apart under its belly, less than the body's radius there (48),
+  // while its chest and pelvis are a body length apart: junctions are merged by their distance along the body's
+  // axis, not by the distance between the saddles (which merged them).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
+  std::vector<const Mesh*> poses;
+  for (const Mesh& m : d.poses) poses.push_back(&m);
+  const ExtractResult r = extract_skeleton(poses, d.source_vertex);
+  // The tips nearest the rig's front hooves (truth joints 4 and 6) and hind hooves (11 and 13), in pose 0.
+  const Eigen::MatrixX3d& P = r.positions[0];
+  auto junction_above_tip_near = [&](int truth_joint) {
+    int best = -1;
+    double best_d = 0.0;
+    for (size_t j = 0; j < r.joints.size(); ++j) {
+      if (r.joints[j].kind != "tip") continue;
+      const double dist = (P.row(j) - d.truth[0].joints.row(truth_joint)).norm();
+      if (best < 0 || dist < best_d) best = static_cast<int>(j), best_d = dist;
+    }
+    int x = best;
+    while (x >= 0 && r.joints[x].kind != "junction") x = r.joints[x].parent;
+    return x;
+  };
+  const int front_l = junction_above_tip_near(4), front_r = junction_above_tip_near(6);
+  const int hind_l = junction_above_tip_near(11), hind_r = junction_above_tip_near(13);
+  ASSERT_GE(front_l, 0);
+  ASSERT_GE(hind_l, 0);
+  EXPECT_EQ(front_l, front_r);
+  EXPECT_EQ(hind_l, hind_r);
+  EXPECT_NE(front_l, hind_l);
+  EXPECT_GT((P.row(front_l) - P.row(hind_l)).norm(), 0.15 * d.poses[0].bbox_diagonal());
+}
+
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {
   // A torus with a bump: the harmonic field's Reeb graph has a loop; extraction must cut it and report.
   const Mesh t = test::torus(2.0, 0.6, 96, 32);

@@ -66,8 +66,9 @@ struct ExtractOptions {
   // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
   // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
   bool branch_root_joints = true;
-  // An inner branch whose two junctions are closer than junction_merge times the body's radius there (the
-  // local radius of the parent branch's last isocurve) is collapsed: its junctions are one joint.
+  // An inner branch shorter than junction_merge times the body's radius there (the local radius of the parent
+  // branch's last isocurve) is collapsed: its junctions are one joint. Its length is measured along its axis,
+  // through its isocurves' centres (median over the poses).
   double junction_merge = 1.0;
   // A junction sits where its branches' axes meet, but at most junction_reach times the body's radius from its
   // Reeb-graph node: axes nearly parallel (legs below a spine) meet anywhere along them. Measured on the
