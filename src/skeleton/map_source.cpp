@@ -226,12 +226,23 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     if (ds[rt.vertex[ri]] > o.head_radius * scale) anchors.emplace_back(ri, pj);
   if (anchors.size() < 2) anchors = pairs;
   const Mesh& pm = *pose.mesh;
-  int vertex = -1;
-  double best_fit = std::numeric_limits<double>::infinity();
-  // Trimmed least squares: of n >= 4 anchors the worst (n - 1) / 2 residuals are dropped (one of 4, two of 5
-  // or 6), so that the limbs whose bending changed their distance most cannot pull the source away
-  // (measured: a horse lowering its head shortens the nose-to-front-hoof geodesics by ~20%).
-  const int drop = anchors.size() >= 4 ? (static_cast<int>(anchors.size()) - 1) / 2 : 0;
+  // Trimmed least squares: of n >= 4 anchors the worst residuals are dropped, so that the limbs whose bending changed
+  // their distance most cannot pull the source away (measured: a horse lowering its head shortens the
+  // nose-to-front-hoof geodesics by ~20%). Dropping (n - 1) / 2 of them (one of 4, three of 7) can also let a wrong
+  // point that fits the few anchors left win: a cat's nose went beside an ear whose distance was dropped, 0.07-0.22
+  // of the diagonal off on 8 of 9 remeshed poses (on one of them every residual at the nose is under 0.07, while the
+  // point chosen fits four anchors exactly and misses three by 0.15-0.18). So the best vertices with (n - 1) / 3 and
+  // with no residual dropped are hypotheses too; one more than refine_radius from the first replaces it if its shape
+  // (descriptor and bulk) is nearer the source's. Nearer ones are left to the refinement below (letting them compete
+  // too moved horse and synthetic sources by ~0.005 of the diagonal and raised the benchmark's triangulation
+  // invariance from 0.009 to 0.011 and from 0.006 to 0.011). Measured on the 80 remeshed poses of the shared sets:
+  // sources more than 3% off 17 -> 13, mean error 0.036 -> 0.029 (the cat 8 -> 5 of 9, cheburashka 4 -> 3 of 11).
+  const int n_anchors = static_cast<int>(anchors.size());
+  std::vector<int> drops{n_anchors >= 4 ? (n_anchors - 1) / 2 : 0};
+  for (int d : {n_anchors >= 4 ? (n_anchors - 1) / 3 : 0, 0})
+    if (std::find(drops.begin(), drops.end(), d) == drops.end()) drops.push_back(d);
+  std::vector<int> hypothesis(drops.size(), -1);
+  std::vector<double> best_fit(drops.size(), std::numeric_limits<double>::infinity());
   std::vector<double> r2(anchors.size());
   for (int x = 0; x < pm.num_vertices(); ++x) {
     if (pm.vertex_component()[x] != pose.component) continue;
@@ -241,17 +252,27 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
       r2[a] = r * r;
     }
     std::sort(r2.begin(), r2.end());
-    double fit = 0.0;
-    for (size_t a = 0; a + drop < r2.size(); ++a) fit += r2[a];
-    if (fit < best_fit) best_fit = fit, vertex = x;
+    for (size_t h = 0; h < drops.size(); ++h) {
+      double fit = 0.0;
+      for (size_t a = 0; a + drops[h] < r2.size(); ++a) fit += r2[a];
+      if (fit < best_fit[h]) best_fit[h] = fit, hypothesis[h] = x;
+    }
   }
-  if (vertex < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
+  if (hypothesis[0] < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
+  int vertex = hypothesis[0];
+  const Eigen::VectorXd d0 = pose.geodesic->distance({vertex});
+  PointShape shape = point_shape(pose, d0, o);
+  double cost = shape_cost(shape, source_shape);
+  for (size_t h = 1; h < hypothesis.size(); ++h) {
+    if (!(d0[hypothesis[h]] > o.refine_radius * pscale)) continue;
+    PointShape sh = point_shape(pose, pose.geodesic->distance({hypothesis[h]}), o);
+    const double c = shape_cost(sh, source_shape);
+    if (c < cost) cost = c, vertex = hypothesis[h], shape = std::move(sh);
+  }
   // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
   // refine_samples vertices spread by farthest-point sampling are scored by their shape (descriptor and bulk)
   // against the source's, then again within a third of the radius around the best.
-  PointShape shape = point_shape(pose, pose.geodesic->distance({vertex}), o);
-  double cost = shape_cost(shape, source_shape);
   double radius = o.refine_radius * pscale;
   for (int round = 0; round < 2 && o.refine_samples > 0; ++round, radius /= 3.0) {
     const Eigen::VectorXd dv = pose.geodesic->distance({vertex});

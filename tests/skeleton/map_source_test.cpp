@@ -89,6 +89,38 @@ TEST(MapSource, FoxNoseOnRemeshedRunFrames) {
     EXPECT_LT(err, 0.03) << "frame " << k;
   }
 }
+
+// The cat's nose is no tip (its tips are the paws, the tail and the ears), so it is trilaterated from the tips'
+// distances. Those change with the pose (nose to hind paw by ~15%); dropping the worst half of the residuals
+// then let a point beside an ear, which fits the rest exactly, beat the nose (0.07-0.22 of the diagonal off on
+// 8 of the 9 benchmark poses). With the hypotheses checked by shape, 6 of these 9 remeshed poses are within 3% of
+// the diagonal (3 before); 4 of the benchmark's 9 (1 before).
+TEST(MapSource, CatNoseOnRemeshedPoses) {
+  HSKEL_REQUIRE_SHARED(cat0, "sumner-deftransfer/cat-poses/cat-reference.obj");
+  const std::string data = std::filesystem::path(cat0).parent_path().parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
+  const int nose = d.source_vertex;
+  auto remeshed = [&](size_t k) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 14000)) *
+                           (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
+    return isotropic_remesh(d.poses[k], o);
+  };
+  const Mesh ref = remeshed(0);
+  const int source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(nose).transpose());
+  const PoseGeometry gr = pose_geometry(ref);
+  const SourceMapper mapper(gr, source);
+  int near = 0;
+  std::string errors;
+  for (size_t k = 1; k < d.poses.size(); ++k) {
+    const Mesh pose = remeshed(k);
+    const SourceMatch m = mapper.map(pose_geometry(pose));
+    const double err = (pose.V().row(m.vertex) - d.poses[k].V().row(nose)).norm() / d.poses[k].bbox_diagonal();
+    near += err < 0.03;
+    errors += " " + std::to_string(err);
+  }
+  EXPECT_GE(near, 5) << "errors:" << errors;
+}
 #endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
