@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -39,6 +40,9 @@ std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const E
   return out;
 }
 
+// A pose's assignment nearly ties for two extremities when swapping them raises its cost by less than this.
+constexpr double kAmbiguity = 0.35;
+
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
                                            const std::vector<Extremity>& extremities, int quantiles,
                                            double mirror_tolerance) {
@@ -53,13 +57,50 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   std::map<int, std::vector<int>> groups;
   for (int i = 0; i < static_cast<int>(extremities.size()); ++i) groups[extremities[i].symmetry_group].push_back(i);
   static const std::vector<double> kScales{0.12, 0.15, 0.25, 0.35, 0.5, 0.75};
+  // Twins within a group (any size: a horse's tail shares its hind hooves' distance to the nose): the two
+  // members with the nearest descriptors, if within the tolerance, then the next two, and so on.
+  std::vector<MirrorPair> pairs;  // the twins, then the alike pairs
   for (const auto& [g, members] : groups) {
-    if (members.size() != 2) continue;
-    MirrorPair p;
-    p.a = members[0], p.b = members[1];
-    const Eigen::VectorXd& qa = r.descriptor[p.a];
-    const Eigen::VectorXd& qb = r.descriptor[p.b];
-    if (!((qa - qb).norm() < mirror_tolerance * qb.norm())) continue;
+    std::vector<int> left = members;
+    while (left.size() >= 2) {
+      double best = std::numeric_limits<double>::infinity();
+      size_t bi = 0, bj = 0;
+      for (size_t i = 0; i < left.size(); ++i)
+        for (size_t j = i + 1; j < left.size(); ++j) {
+          const Eigen::VectorXd& qa = r.descriptor[left[i]];
+          const Eigen::VectorXd& qb = r.descriptor[left[j]];
+          const double d = (qa - qb).norm() / std::max(qb.norm(), std::numeric_limits<double>::min());
+          if (d < best) best = d, bi = i, bj = j;
+        }
+      if (!(best < mirror_tolerance)) break;
+      MirrorPair p;
+      p.a = left[bi], p.b = left[bj];
+      pairs.push_back(p);
+      left.erase(left.begin() + bj);
+      left.erase(left.begin() + bi);
+    }
+  }
+  // Pairs alike enough to be confused in a pose (ReferenceExtremities::alike_pairs).
+  const size_t n_twins = pairs.size();
+  {
+    const double sr = std::sqrt(ref.area);
+    for (int a = 0; a < static_cast<int>(extremities.size()); ++a)
+      for (int b = a + 1; b < static_cast<int>(extremities.size()); ++b) {
+        bool twin = false;
+        for (size_t t = 0; t < n_twins; ++t) twin = twin || (pairs[t].a == a && pairs[t].b == b);
+        if (twin) continue;
+        const double ga = extremities[a].geodesic / sr, gb = extremities[b].geodesic / sr;
+        const double s = std::abs(ga - gb) / std::max(std::min(ga, gb), 1e-12) +
+                         (r.descriptor[a] - r.descriptor[b]).norm() /
+                             std::max(std::min(r.descriptor[a].norm(), r.descriptor[b].norm()), 1e-300);
+        if (!(s < 2.0 * kAmbiguity)) continue;
+        MirrorPair p;
+        p.a = a, p.b = b;
+        pairs.push_back(p);
+      }
+  }
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    MirrorPair p = pairs[k];
     const double rr = std::min(extremities[p.a].geodesic, extremities[p.b].geodesic);
     std::vector<double> radii;
     for (double s : kScales) radii.push_back(s * rr);
@@ -67,8 +108,29 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
                                                                 r.distance[p.b], radii);
     for (size_t i = 0; i < o.size(); ++i)
       if (o[i].confidence > p.orientation.confidence) p.scale = kScales[i], p.orientation = o[i];
-    r.mirror_pairs.push_back(p);
+    (k < n_twins ? r.mirror_pairs : r.alike_pairs).push_back(p);
   }
+  // Seen from the source alone, a pair far from it can be unreadable: the source is then near the points
+  // farthest from both twins, where their distance gradients turn parallel (a horse's nose for its hind hooves,
+  // the top of a dancer's head for its hands). So the orientation is also read from every other extremity. A
+  // landmark's own mirror twin reads the same sign (a reflection reverses the orientation and swaps the pair),
+  // so a landmark need not have been told from its twin first.
+  for (std::vector<MirrorPair>* list : {&r.mirror_pairs, &r.alike_pairs})
+    for (MirrorPair& p : *list)
+      for (int e = 0; e < static_cast<int>(extremities.size()); ++e) {
+        if (e == p.a || e == p.b) continue;
+        const Eigen::VectorXd& dl = r.distance[e];
+        const double rr = std::min(dl[extremities[p.a].vertex], dl[extremities[p.b].vertex]);
+        std::vector<double> radii;
+        for (double s : kScales) radii.push_back(s * rr);
+        const std::vector<MirrorOrientation> o = mirror_orientation(ref, dl, r.distance[p.a], r.distance[p.b], radii);
+        MirrorCue cue;
+        cue.landmark = e;
+        cue.orientation.confidence = -1.0;
+        for (size_t i = 0; i < o.size(); ++i)
+          if (o[i].confidence > cue.orientation.confidence) cue.scale = kScales[i], cue.orientation = o[i];
+        p.cues.push_back(cue);
+      }
   return r;
 }
 
@@ -126,12 +188,34 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
       throw InvalidInput(msg.str());
     }
   }
-  // Mirror twins: read at the radius the reference chose for the pair.
-  for (const MirrorPair& mp : reference.mirror_pairs) {
+  // Mirror twins, read at the radii the reference chose for the pair; then the pairs whose assignment nearly ties,
+  // most ambiguous first. An extremity is tested once.
+  std::vector<std::pair<double, const MirrorPair*>> tests;
+  for (const MirrorPair& mp : reference.mirror_pairs) tests.emplace_back(-1.0, &mp);
+  for (const MirrorPair& mp : reference.alike_pairs) {
+    const double swap_cost =
+        cost(mp.a, col[mp.b]) + cost(mp.b, col[mp.a]) - cost(mp.a, col[mp.a]) - cost(mp.b, col[mp.b]);
+    if (swap_cost < kAmbiguity) tests.emplace_back(swap_cost, &mp);
+  }
+  std::stable_sort(tests.begin(), tests.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<bool> tested(nr, false);
+  for (const auto& [swap_cost, mpp] : tests) {
+    const MirrorPair& mp = *mpp;
     const int i = mp.a, j = mp.b;
+    if (tested[i] || tested[j]) continue;
+    tested[i] = tested[j] = true;
     const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
     const MirrorOrientation ok = mirror_orientation(pose, from_source, pose_d[col[i]], pose_d[col[j]], {rk})[0];
-    if (mp.orientation.value * ok.value < 0.0) {
+    // Each landmark votes for its reading, weighted by how clear the orientation is there on the reference and
+    // on the pose.
+    double vote = mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
+    for (const MirrorCue& cue : mp.cues) {
+      const Eigen::VectorXd& dl = pose_d[col[cue.landmark]];
+      const double rl = cue.scale * std::min(dl[cand[col[i]].vertex], dl[cand[col[j]].vertex]);
+      const MirrorOrientation ol = mirror_orientation(pose, dl, pose_d[col[i]], pose_d[col[j]], {rl})[0];
+      vote += cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
+    }
+    if (vote < 0.0) {
       std::swap(col[i], col[j]);
       ++out.mirror_swaps;
     }

@@ -7,12 +7,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "hskel/core/error.h"
 #include "hskel/eval/shared_datasets.h"
 #include "hskel/eval/skeleton_metrics.h"
 #include "hskel/synth/synthetic_figure.h"
 #include "test_support.h"
+#ifdef HSKEL_HAVE_CGAL
+#include "hskel/mesh/closest_point.h"
+#include "hskel/remesh/isotropic_remesh.h"
+#endif
 
 namespace hskel {
 namespace {
@@ -309,6 +314,44 @@ TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
   EXPECT_NE(front_l, hind_l);
   EXPECT_GT((P.row(front_l) - P.row(hind_l)).norm(), 0.15 * d.poses[0].bbox_diagonal());
 }
+
+#ifdef HSKEL_HAVE_CGAL
+TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
+  // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
+  // triangulation. The hind hooves share their distance to the nose with the tail (one symmetry group of three),
+  // so they were never mirror-tested, and seen from the nose their distance gradients are nearly parallel: they
+  // were swapped in 6 of 15 benchmark poses. Now they are twins within the group, read from every landmark.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"horse-16"})[0];
+  const std::vector<size_t> picked{0, 2, 3, 4, 8, 9};
+  std::vector<Mesh> remeshed;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = std::sqrt(4.0 * d.poses[picked[i]].area() / (std::sqrt(3.0) * 19000)) *
+                           (1.0 + 0.05 * (static_cast<double>(i % 5) - 2.0));
+    remeshed.push_back(isotropic_remesh(d.poses[picked[i]], o));
+  }
+  std::vector<const Mesh*> poses;
+  for (const Mesh& m : remeshed) poses.push_back(&m);
+  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  ExtractOptions o;
+  o.refine = false;
+  const ExtractResult r = extract_skeleton(poses, source, o);
+  std::vector<std::unique_ptr<ClosestPointQuery>> given;
+  for (size_t i = 0; i < picked.size(); ++i) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[picked[i]]));
+  for (size_t e = 0; e < r.constraints.size(); ++e) {
+    // The material point of the reference's extremity, by index on the shared triangulation.
+    const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
+    for (size_t i = 1; i < picked.size(); ++i) {
+      const Mesh& given_pose = d.poses[picked[i]];
+      const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
+      EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), 0.05 * given_pose.bbox_diagonal())
+          << "extremity " << e << " in pose " << picked[i] << " is another limb's (left and right swapped?)";
+    }
+  }
+}
+#endif
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {
   // A torus with a bump: the harmonic field's Reeb graph has a loop; extraction must cut it and report.

@@ -2,13 +2,19 @@
 // that the same boundary constraints are applied to every pose.
 //
 // Candidates are the persistent maxima of the pose's own Poisson field (at half the reference's persistence
-// threshold, so a weaker bump in one pose is not lost; lower, down to a tenth, while there are too few). Cost of pairing reference extremity i with candidate j:
+// threshold, so a weaker bump in one pose is not lost; lower, down to a tenth, while there are too few). Cost of
+// pairing reference extremity i with candidate j:
 //   |g_j / sqrt(A_k) - g_i / sqrt(A_0)| / (g_i / sqrt(A_0))   (geodesic distance to the source, scale-free)
 // + |D_j - D_i| / |D_i|                                        (geodesic distance quantiles from the point)
 // minimised by an assignment. Both terms are isometry-invariant, so a matched pair is the same limb tip;
 // mirror twins (left/right) have identical costs and are then told apart by the surface orientation: the
-// sign of  sum over faces near the source of  A_f n_f . (grad d_a x grad d_b)  (an intrinsic quantity that
-// flips under reflection and survives bending; mirror_orientation below) must be the reference's.
+// sign of  sum over faces near a landmark of  A_f n_f . (grad d_a x grad d_b)  (an intrinsic quantity that
+// flips under reflection and survives bending; mirror_orientation below) must be the reference's. The landmarks
+// are the source and every other extremity, each voting with the orientation's clarity there. Measured on the
+// remeshed poses of the ten shared sets (405 extremity-pose pairs, sides known from the original poses' shared
+// triangulation): 98 on the wrong side with the source alone and twins only in groups of exactly two, 8 now
+// (crane and samba, 4 each).
+
 #pragma once
 
 #include <string>
@@ -46,13 +52,21 @@ std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const E
                                                   const Eigen::VectorXd& from_a, const Eigen::VectorXd& from_b,
                                                   const std::vector<double>& radii);
 
-// A mirror pair of the reference: extremities a < b of a symmetry group of exactly two whose distance
-// descriptors differ by less than the mirror tolerance (twins, not a tail and a leg at the same distance);
-// their orientation is read at `scale` times the smaller of their distances to the source.
+// A mirror pair of the reference: extremities a < b of one symmetry group whose distance descriptors differ by
+// less than the mirror tolerance, nearest first (twins, not a tail and a leg at the same distance). Their
+// orientation is read at `scale` times the smaller of their distances to the source.
+// The same orientation seen from another landmark: an extremity without a twin (a tail), or a member of a mirror
+// pair decided before this one; read at `scale` times the smaller of the pair's distances to that landmark.
+struct MirrorCue {
+  int landmark = -1;  // extremity index
+  double scale = 0.5;
+  MirrorOrientation orientation;  // on the reference, at that scale
+};
 struct MirrorPair {
   int a = -1, b = -1;
   double scale = 0.5;
   MirrorOrientation orientation;  // on the reference, at that scale
+  std::vector<MirrorCue> cues;    // from the other landmarks
 };
 
 // The reference's side of the matching, the same for every pose: computed once.
@@ -63,6 +77,10 @@ struct ReferenceExtremities {
   std::vector<Eigen::VectorXd> descriptor;  // its distance_quantiles
   Eigen::VectorXd from_source;              // geodesic distance from the reference's source
   std::vector<MirrorPair> mirror_pairs;
+  // Pairs that are no twins on the reference but alike enough (distance to the source and descriptor) that a
+  // pose's assignment may confuse them: a running Fox's front paws, one forward and one back, fall in different
+  // symmetry groups. A pose tests them only where its assignment nearly ties.
+  std::vector<MirrorPair> alike_pairs;
 };
 ReferenceExtremities reference_extremities(const PoseGeometry& reference, int reference_source,
                                            const std::vector<Extremity>& extremities, int quantiles = 24,
