@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "hskel/core/peak_memory.h"
 #include "hskel/io/write_mesh.h"
 #include "hskel/mesh/closest_point.h"
+#include "hskel/skeleton/pose_geometry.h"
 
 namespace hskel {
 
@@ -164,6 +166,28 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
           sum += chamfer_joint_to_joint(given.positions[k], remeshed.positions[k]) / d.poses[k].bbox_diagonal();
         row.invariance_cd_j2j = sum / static_cast<double>(d.poses.size());
       }
+      bool shared = row.remeshed.ran;
+      for (size_t k = 0; k < d.poses.size() && shared; ++k) shared = same_connectivity(d.poses[k], ref);
+      if (shared) {
+        const int R = options.extract.reference;
+        std::vector<std::unique_ptr<ClosestPointQuery>> given_query;
+        for (const Mesh& m : d.poses) given_query.push_back(std::make_unique<ClosestPointQuery>(m));
+        // The given pose's vertex nearest remeshed pose k's extremity e: a material point, by index.
+        auto material_point = [&](size_t k, size_t e) {
+          return given_query[k]->nearest_vertex(poses[k].V().row(remeshed.poses[k].extremity_vertices[e]).transpose());
+        };
+        row.wrong_sides = 0;
+        for (size_t e = 0; e < remeshed.constraints.size(); ++e) {
+          const int point = material_point(R, e);
+          for (size_t k = 0; k < d.poses.size(); ++k) {
+            if (static_cast<int>(k) == R) continue;
+            const Mesh& m = d.poses[k];
+            ++row.side_checks;
+            const double off = (m.V().row(material_point(k, e)) - m.V().row(point)).norm();
+            if (off > 2.0 * options.tolerance * m.bbox_diagonal()) ++row.wrong_sides;
+          }
+        }
+      }
     }
 
     if (hooks.peer) {
@@ -216,7 +240,7 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
   const std::vector<std::string> head{"data set", "method", "poses", "triangles/pose", "map source", "harmonic",
                                       "Reeb graph", "joints", "optimise", "total s", "paper / ours", "peak MB",
                                       "joints (truth)", "CD-J2J", "CD-J2B", "CD-B2B", "precision", "recall",
-                                      "length spread", "invariance"};
+                                      "length spread", "invariance", "wrong sides"};
   markdown_line(out, head);
   markdown_line(out, std::vector<std::string>(head.size(), "---"));
   for (const auto& r : rows) {
@@ -241,7 +265,10 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
                          m.scored ? num(m.score.cd_j2j) : "–", m.scored ? num(m.score.cd_j2b) : "–",
                          m.scored ? num(m.score.cd_b2b) : "–", m.scored ? num(m.score.precision, "%.2f") : "–",
                          m.scored ? num(m.score.recall, "%.2f") : "–", num(m.length_spread, "%.1e"),
-                         run == &r.remeshed ? num(r.invariance_cd_j2j) : "–"});
+                         run == &r.remeshed ? num(r.invariance_cd_j2j) : "–",
+                         run == &r.remeshed && r.wrong_sides >= 0
+                             ? std::to_string(r.wrong_sides) + " / " + std::to_string(r.side_checks)
+                             : "–"});
       markdown_line(out, c);
     }
     if (r.peer.ran || !r.peer.error.empty()) {
@@ -257,7 +284,7 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
                            std::to_string(p.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
                            p.scored ? num(p.score.cd_j2j) : "–", p.scored ? num(p.score.cd_j2b) : "–",
                            p.scored ? num(p.score.cd_b2b) : "–", p.scored ? num(p.score.precision, "%.2f") : "–",
-                           p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–"});
+                           p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–", "–"});
       }
       markdown_line(out, q);
     }
@@ -267,7 +294,9 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
          "fractions of each pose's bounding-box diagonal, averaged over the poses; precision and recall count "
          "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
          "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "
-         "from the remeshed poses. LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
+         "from the remeshed poses; \"wrong sides\" counts the remeshed poses' extremities that lie on another limb "
+         "than the reference's (a swapped left and right), where the poses as given share one triangulation. "
+         "LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
          "yet.\n";
   bool any_source = false;
   for (const auto& r : rows) any_source = any_source || !r.source_note.empty();
@@ -318,6 +347,8 @@ std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const Benchmar
                        {"given", run_json(r.given)},
                        {"remeshed", run_json(r.remeshed)},
                        {"invariance_cd_j2j", finite_or_null(r.invariance_cd_j2j)},
+                       {"wrong_sides", r.wrong_sides >= 0 ? nlohmann::json(r.wrong_sides) : nlohmann::json(nullptr)},
+                       {"side_checks", r.side_checks},
                        {"lbs_rmse", finite_or_null(r.lbs_rmse)}};
     if (r.paper_seconds > 0 && r.remeshed.ran) row["paper_over_ours"] = r.paper_seconds / r.remeshed.timings.total;
     if (r.peer.ran || !r.peer.error.empty()) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -89,6 +90,7 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_FALSE(r.remeshed.ran);
   EXPECT_TRUE(std::isnan(r.invariance_cd_j2j));
 #endif
+  EXPECT_EQ(r.wrong_sides, -1);  // the figure's poses are meshed on their own grids: no shared vertex index
 
   const std::string md = benchmark_markdown(rows);
   EXPECT_NE(md.find("| data set | method | poses |"), std::string::npos);
@@ -103,6 +105,33 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_NEAR(jr["given"]["score"]["cd_j2j"].get<double>(), r.given.score.cd_j2j, 1e-12);
   EXPECT_EQ(jr["given"]["joints"].get<int>(), r.given.joints);
 }
+
+#ifdef HSKEL_HAVE_CGAL
+// Left and right are checked where the given poses share one triangulation: a turned copy of a pose, each
+// remeshed on its own, keeps every extremity on its limb.
+TEST(RunBenchmark, SidesCheckedOnASharedTriangulation) {
+  const Mesh& m = small_synthetic().poses[0];
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  BenchmarkHooks hooks;
+  hooks.remesh = [](const Mesh& x, double edge) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = edge;
+    return isotropic_remesh(x, o);
+  };
+  BenchmarkDataset turned;
+  turned.name = "turned";
+  turned.poses = {m, Mesh(m.V() * turn.transpose(), m.F())};
+  turned.source_vertex = small_synthetic().source_vertex;
+  const auto rows = run_benchmark({turned}, hooks);
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_TRUE(rows[0].remeshed.ran) << rows[0].remeshed.error;
+  EXPECT_GE(rows[0].side_checks, 4);  // one per extremity: the limbs' four tips at least
+  EXPECT_EQ(rows[0].wrong_sides, 0);
+  const auto j = nlohmann::json::parse(benchmark_json(rows, {}));
+  EXPECT_EQ(j["rows"][0]["wrong_sides"].get<int>(), 0);
+  EXPECT_NE(benchmark_markdown(rows).find(" 0 / " + std::to_string(rows[0].side_checks) + " |"), std::string::npos);
+}
+#endif
 
 // The remeshing edge lengths come from the seed: the same seed gives the same triangulations, another seed
 // others, and every length stays within the jitter of the target. The peer row is scored by the same metrics:

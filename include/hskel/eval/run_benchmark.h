@@ -6,6 +6,8 @@
 //   - against ground truth where the set has one: CD-J2J, CD-J2B, CD-B2B (fractions of each pose's bounding-box
 //     diagonal, averaged over poses) and Hungarian precision / recall within `tolerance` x diagonal;
 //   - triangulation invariance: CD-J2J between the joints from the given poses and from the remeshed poses;
+//   - left/right: remeshed extremities on another limb than the reference's (sets whose given poses share one
+//     triangulation);
 //   - the ratio of our total to the paper's Table 1 figure where the paper has one;
 //   - a peer (the static-mesh skeleton a user would reach for, e.g. CGAL's mean-curvature-flow skeleton) on the
 //     reference pose as given, scored by the same metrics and timed.
@@ -84,6 +86,11 @@ struct BenchmarkRow {
   std::string peer_name;
   // Mean over poses of CD-J2J(given joints, remeshed joints) / diagonal; NaN when either run is missing.
   double invariance_cd_j2j = kNotMeasured;
+  // Left/right: where the poses as given share one triangulation (so a vertex index is a material point), each
+  // remeshed pose's extremity is mapped back to the given pose and compared with the reference's extremity at
+  // the same index: more than twice the tolerance apart counts as a wrong side (a swapped twin or another limb).
+  // -1 when not measured.
+  int wrong_sides = -1, side_checks = 0;
   // LBS reconstruction RMSE of the posed meshes from the extracted rig: needs skinning weights, which the
   // pipeline does not compute yet, so it stays NaN and the report says so.
   double lbs_rmse = kNotMeasured;
