@@ -63,6 +63,29 @@ TEST(MapSource, HorseNoseOnRemeshedPoses) {
   }
 }
 
+// Every pose of d remeshed to about `faces` triangles of its own (edge length x factor, jittered with the pose
+// index), the reference's source (a vertex of the poses as given, which share one triangulation) mapped from the
+// remeshed reference onto each other remeshed pose: per pose k >= 1, the distance of the mapped vertex from the
+// source's material point, over the diagonal.
+std::vector<double> remeshed_source_errors(const BenchmarkDataset& d, int source, int faces, double factor) {
+  auto remeshed = [&](size_t k) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * faces)) *
+                           (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
+    return isotropic_remesh(d.poses[k], o);
+  };
+  const Mesh ref = remeshed(0);
+  const PoseGeometry gr = pose_geometry(ref);
+  const SourceMapper mapper(gr, ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(source).transpose()));
+  std::vector<double> errors;
+  for (size_t k = 1; k < d.poses.size(); ++k) {
+    const Mesh pose = remeshed(k);
+    const SourceMatch m = mapper.map(pose_geometry(pose));
+    errors.push_back((pose.V().row(m.vertex) - d.poses[k].V().row(source)).norm() / d.poses[k].bbox_diagonal());
+  }
+  return errors;
+}
+
 // The Fox's nose (its automatic source) mapped onto its Run frames, each remeshed to ~4000 triangles of its own,
 // checked against the same material point on the frame as posed (shared connectivity). Its ears are tips a
 // head's width from the nose; the trilateration can stop nearer an ear than the nose (on the benchmark's
@@ -71,23 +94,9 @@ TEST(MapSource, FoxNoseOnRemeshedRunFrames) {
   HSKEL_REQUIRE_SHARED(glb, "gltf-rigged/Fox.glb");
   const std::string data = std::filesystem::path(glb).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"fox-run"})[0];
-  const int nose = choose_source(pose_geometry(d.poses[0])).vertex;
-  auto remeshed = [&](size_t k) {
-    IsotropicRemeshOptions o;
-    o.target_edge_length = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 4000)) *
-                           (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
-    return isotropic_remesh(d.poses[k], o);
-  };
-  const Mesh ref = remeshed(0);
-  const int source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(nose).transpose());
-  const PoseGeometry gr = pose_geometry(ref);
-  const SourceMapper mapper(gr, source);
-  for (size_t k = 1; k < d.poses.size(); ++k) {
-    const Mesh pose = remeshed(k);
-    const SourceMatch m = mapper.map(pose_geometry(pose));
-    const double err = (pose.V().row(m.vertex) - d.poses[k].V().row(nose)).norm() / d.poses[k].bbox_diagonal();
-    EXPECT_LT(err, 0.03) << "frame " << k;
-  }
+  const std::vector<double> errors =
+      remeshed_source_errors(d, choose_source(pose_geometry(d.poses[0])).vertex, 4000, 1.08);
+  for (size_t k = 0; k < errors.size(); ++k) EXPECT_LT(errors[k], 0.03) << "frame " << k + 1;
 }
 
 // The cat's nose is no tip (its tips are the paws, the tail and the ears), so it is trilaterated from the tips'
@@ -99,27 +108,11 @@ TEST(MapSource, CatNoseOnRemeshedPoses) {
   HSKEL_REQUIRE_SHARED(cat0, "sumner-deftransfer/cat-poses/cat-reference.obj");
   const std::string data = std::filesystem::path(cat0).parent_path().parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
-  const int nose = d.source_vertex;
-  auto remeshed = [&](size_t k) {
-    IsotropicRemeshOptions o;
-    o.target_edge_length = std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 14000)) *
-                           (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
-    return isotropic_remesh(d.poses[k], o);
-  };
-  const Mesh ref = remeshed(0);
-  const int source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(nose).transpose());
-  const PoseGeometry gr = pose_geometry(ref);
-  const SourceMapper mapper(gr, source);
+  const std::vector<double> errors = remeshed_source_errors(d, d.source_vertex, 14000, 1.0);
   int near = 0;
-  std::string errors;
-  for (size_t k = 1; k < d.poses.size(); ++k) {
-    const Mesh pose = remeshed(k);
-    const SourceMatch m = mapper.map(pose_geometry(pose));
-    const double err = (pose.V().row(m.vertex) - d.poses[k].V().row(nose)).norm() / d.poses[k].bbox_diagonal();
-    near += err < 0.03;
-    errors += " " + std::to_string(err);
-  }
-  EXPECT_GE(near, 5) << "errors:" << errors;
+  std::string listed;
+  for (double e : errors) near += e < 0.03, listed += " " + std::to_string(e);
+  EXPECT_GE(near, 5) << "errors:" << listed;
 }
 #endif
 
