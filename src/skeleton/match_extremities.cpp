@@ -16,28 +16,47 @@
 
 namespace hskel {
 
-std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds,
-                                                  const Eigen::VectorXd& da, const Eigen::VectorXd& db,
-                                                  const std::vector<double>& radii) {
+namespace {
+
+// Per face, A_f n_f . (grad d_a x grad d_b): the pair's orientation field, read by orientation_in_balls from
+// any landmark.
+Eigen::VectorXd orientation_field(const PoseGeometry& g, const Eigen::VectorXd& da, const Eigen::VectorXd& db) {
   const Mesh& m = *g.mesh;
   auto finite = [](double x) { return std::isfinite(x) ? x : 0.0; };
   const Eigen::MatrixX3d Ga = face_gradient(m, da.unaryExpr(finite));
   const Eigen::MatrixX3d Gb = face_gradient(m, db.unaryExpr(finite));
   const Eigen::MatrixX3d N = face_normals(m);
-  std::vector<double> value(radii.size(), 0.0), magnitude(radii.size(), 0.0);
+  Eigen::VectorXd c(m.num_faces());
   for (int f = 0; f < m.num_faces(); ++f) {
-    const double d = (ds[m.F()(f, 0)] + ds[m.F()(f, 1)] + ds[m.F()(f, 2)]) / 3.0;
     double area = 0.0;  // weights only; any positive measure
     for (int k = 0; k < 3; ++k) area += g.ops.vertex_area[m.F()(f, k)];
     const Eigen::Vector3d ga = Ga.row(f), gb = Gb.row(f);
-    const double c = area * N.row(f).dot(ga.cross(gb));
+    c[f] = area * N.row(f).dot(ga.cross(gb));
+  }
+  return c;
+}
+
+std::vector<MirrorOrientation> orientation_in_balls(const PoseGeometry& g, const Eigen::VectorXd& ds,
+                                                    const Eigen::VectorXd& field, const std::vector<double>& radii) {
+  const Mesh& m = *g.mesh;
+  std::vector<double> value(radii.size(), 0.0), magnitude(radii.size(), 0.0);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const double d = (ds[m.F()(f, 0)] + ds[m.F()(f, 1)] + ds[m.F()(f, 2)]) / 3.0;
     for (size_t r = 0; r < radii.size(); ++r)
-      if (d < radii[r]) value[r] += c, magnitude[r] += std::abs(c);
+      if (d < radii[r]) value[r] += field[f], magnitude[r] += std::abs(field[f]);
   }
   std::vector<MirrorOrientation> out(radii.size());
   for (size_t r = 0; r < radii.size(); ++r)
     out[r] = {value[r], magnitude[r] > 0.0 ? std::abs(value[r]) / magnitude[r] : 0.0};
   return out;
+}
+
+}  // namespace
+
+std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const Eigen::VectorXd& ds,
+                                                  const Eigen::VectorXd& da, const Eigen::VectorXd& db,
+                                                  const std::vector<double>& radii) {
+  return orientation_in_balls(g, ds, orientation_field(g, da, db), radii);
 }
 
 // A pose's assignment nearly ties for two extremities when swapping them raises its cost by less than this.
@@ -99,38 +118,35 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
         pairs.push_back(p);
       }
   }
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    MirrorPair p = pairs[k];
-    const double rr = std::min(extremities[p.a].geodesic, extremities[p.b].geodesic);
-    std::vector<double> radii;
-    for (double s : kScales) radii.push_back(s * rr);
-    const std::vector<MirrorOrientation> o = mirror_orientation(ref, r.from_source, r.distance[p.a],
-                                                                r.distance[p.b], radii);
-    for (size_t i = 0; i < o.size(); ++i)
-      if (o[i].confidence > p.orientation.confidence) p.scale = kScales[i], p.orientation = o[i];
-    (k < n_twins ? r.mirror_pairs : r.alike_pairs).push_back(p);
-  }
   // Seen from the source alone, a pair far from it can be unreadable: the source is then near the points
   // farthest from both twins, where their distance gradients turn parallel (a horse's nose for its hind hooves,
   // the top of a dancer's head for its hands). So the orientation is also read from every other extremity. A
   // landmark's own mirror twin reads the same sign (a reflection reverses the orientation and swaps the pair),
   // so a landmark need not have been told from its twin first.
-  for (std::vector<MirrorPair>* list : {&r.mirror_pairs, &r.alike_pairs})
-    for (MirrorPair& p : *list)
-      for (int e = 0; e < static_cast<int>(extremities.size()); ++e) {
-        if (e == p.a || e == p.b) continue;
-        const Eigen::VectorXd& dl = r.distance[e];
-        const double rr = std::min(dl[extremities[p.a].vertex], dl[extremities[p.b].vertex]);
-        std::vector<double> radii;
-        for (double s : kScales) radii.push_back(s * rr);
-        const std::vector<MirrorOrientation> o = mirror_orientation(ref, dl, r.distance[p.a], r.distance[p.b], radii);
-        MirrorCue cue;
-        cue.landmark = e;
-        cue.orientation.confidence = -1.0;
-        for (size_t i = 0; i < o.size(); ++i)
-          if (o[i].confidence > cue.orientation.confidence) cue.scale = kScales[i], cue.orientation = o[i];
-        p.cues.push_back(cue);
-      }
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    MirrorPair p = pairs[k];
+    const Eigen::VectorXd field = orientation_field(ref, r.distance[p.a], r.distance[p.b]);
+    // The clearest of the scales, times the smaller of the pair's distances to the landmark.
+    auto clearest = [&](const Eigen::VectorXd& dl, double rr, double* scale, MirrorOrientation* orientation) {
+      std::vector<double> radii;
+      for (double s : kScales) radii.push_back(s * rr);
+      const std::vector<MirrorOrientation> o = orientation_in_balls(ref, dl, field, radii);
+      orientation->confidence = -1.0;
+      for (size_t i = 0; i < o.size(); ++i)
+        if (o[i].confidence > orientation->confidence) *scale = kScales[i], *orientation = o[i];
+    };
+    clearest(r.from_source, std::min(extremities[p.a].geodesic, extremities[p.b].geodesic), &p.scale,
+             &p.orientation);
+    for (int e = 0; e < static_cast<int>(extremities.size()); ++e) {
+      if (e == p.a || e == p.b) continue;
+      const Eigen::VectorXd& dl = r.distance[e];
+      MirrorCue cue;
+      cue.landmark = e;
+      clearest(dl, std::min(dl[extremities[p.a].vertex], dl[extremities[p.b].vertex]), &cue.scale, &cue.orientation);
+      p.cues.push_back(cue);
+    }
+    (k < n_twins ? r.mirror_pairs : r.alike_pairs).push_back(p);
+  }
   return r;
 }
 
@@ -204,15 +220,16 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
     const int i = mp.a, j = mp.b;
     if (tested[i] || tested[j]) continue;
     tested[i] = tested[j] = true;
+    const Eigen::VectorXd field = orientation_field(pose, pose_d[col[i]], pose_d[col[j]]);
     const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
-    const MirrorOrientation ok = mirror_orientation(pose, from_source, pose_d[col[i]], pose_d[col[j]], {rk})[0];
+    const MirrorOrientation ok = orientation_in_balls(pose, from_source, field, {rk})[0];
     // Each landmark votes for its reading, weighted by how clear the orientation is there on the reference and
     // on the pose.
     double vote = mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
     for (const MirrorCue& cue : mp.cues) {
       const Eigen::VectorXd& dl = pose_d[col[cue.landmark]];
       const double rl = cue.scale * std::min(dl[cand[col[i]].vertex], dl[cand[col[j]].vertex]);
-      const MirrorOrientation ol = mirror_orientation(pose, dl, pose_d[col[i]], pose_d[col[j]], {rl})[0];
+      const MirrorOrientation ol = orientation_in_balls(pose, dl, field, {rl})[0];
       vote += cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
     }
     if (vote < 0.0) {
