@@ -12,7 +12,7 @@
 // flips under reflection and survives bending; mirror_orientation below) must be the reference's. The landmarks
 // are the source and every other extremity, each voting with the orientation's clarity there. Measured on the
 // remeshed poses of the ten shared sets (405 extremity-pose pairs, sides known from the original poses' shared
-// triangulation): 98 on the wrong side with the source alone and twins only in groups of exactly two, 8 now
+// triangulation): 104 on the wrong side with the source alone and twins only in groups of exactly two, 8 now
 // (crane and samba, 4 each).
 
 #pragma once
