@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "hskel/skeleton/pose_geometry.h"
 #include "test_support.h"
 
@@ -76,6 +78,32 @@ TEST(MatchExtremities, OnlyMirrorTwinsArePairs) {
   EXPECT_EQ(reference_extremities(g0, fig.poses[0].source_vertex, tips_as_extremities(fig.poses[0], s0, false))
                 .mirror_pairs.size(),
             2u);
+}
+
+TEST(MatchExtremities, TwinsArePairedInsideALargerSymmetryGroup) {
+  // A group of more than two (a horse's tail shares its hind hooves' distance to the nose) still holds twins:
+  // with the legs and the arms in one group, the legs pair up and the arms pair up, by their descriptors. Each
+  // pair is also read from the other two tips (on this figure only faintly: seen from a hand, both feet lie down
+  // the same arm, so their distance gradients there are parallel; measured confidence 0.04-0.08).
+  const SyntheticFigure& fig = test::cached_synthetic_figure(5, 0.03, 3);
+  const PoseGeometry g0 = pose_geometry(fig.poses[0].mesh);
+  const Eigen::VectorXd s0 = g0.geodesic->distance({fig.poses[0].source_vertex});
+  std::vector<Extremity> e = tips_as_extremities(fig.poses[0], s0, false);
+  for (Extremity& x : e) x.symmetry_group = 0;
+  const ReferenceExtremities ref = reference_extremities(g0, fig.poses[0].source_vertex, e);
+  ASSERT_EQ(ref.mirror_pairs.size(), 2u);
+  std::set<std::pair<int, int>> pairs;
+  for (const MirrorPair& mp : ref.mirror_pairs) {
+    pairs.insert({mp.a, mp.b});
+    ASSERT_EQ(mp.cues.size(), 2u);
+    for (const MirrorCue& cue : mp.cues) {
+      EXPECT_NE(cue.landmark, mp.a);
+      EXPECT_NE(cue.landmark, mp.b);
+      EXPECT_GE(cue.orientation.confidence, 0.0);
+      EXPECT_LE(cue.orientation.confidence, 1.0);
+    }
+  }
+  EXPECT_EQ(pairs, (std::set<std::pair<int, int>>{{0, 1}, {2, 3}}));
 }
 
 TEST(MatchExtremities, RadiiGiveOneOrientationEach) {
