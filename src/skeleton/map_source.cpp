@@ -260,14 +260,16 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   }
   if (hypothesis[0] < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
   int vertex = hypothesis[0];
-  const Eigen::VectorXd d0 = pose.geodesic->distance({vertex});
-  PointShape shape = point_shape(pose, d0, o);
+  Eigen::VectorXd dist = pose.geodesic->distance({vertex});  // from `vertex`, kept for the refinement
+  PointShape shape = point_shape(pose, dist, o);
   double cost = shape_cost(shape, source_shape);
+  const Eigen::VectorXd d0 = dist;
   for (size_t h = 1; h < hypothesis.size(); ++h) {
     if (!(d0[hypothesis[h]] > o.refine_radius * pscale)) continue;
-    PointShape sh = point_shape(pose, pose.geodesic->distance({hypothesis[h]}), o);
+    Eigen::VectorXd dh = pose.geodesic->distance({hypothesis[h]});
+    PointShape sh = point_shape(pose, dh, o);
     const double c = shape_cost(sh, source_shape);
-    if (c < cost) cost = c, vertex = hypothesis[h], shape = std::move(sh);
+    if (c < cost) cost = c, vertex = hypothesis[h], shape = std::move(sh), dist = std::move(dh);
   }
   // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
@@ -275,14 +277,14 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // against the source's, then again within a third of the radius around the best.
   double radius = o.refine_radius * pscale;
   for (int round = 0; round < 2 && o.refine_samples > 0; ++round, radius /= 3.0) {
-    const Eigen::VectorXd dv = pose.geodesic->distance({vertex});
     std::vector<int> ball;
     for (int x = 0; x < pm.num_vertices(); ++x)
-      if (dv[x] < radius && x != vertex) ball.push_back(x);
+      if (dist[x] < radius && x != vertex) ball.push_back(x);
     std::vector<double> nearest(ball.size());
     for (size_t i = 0; i < ball.size(); ++i) nearest[i] = (pm.V().row(ball[i]) - pm.V().row(vertex)).squaredNorm();
     int best = vertex;
     PointShape best_shape;
+    Eigen::VectorXd best_dist;
     double best_cost = std::numeric_limits<double>::infinity();
     for (int n = 1; n < o.refine_samples && !ball.empty(); ++n) {  // the vertex itself is the first sample
       size_t far = 0;
@@ -292,15 +294,16 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
       const int x = ball[far];
       for (size_t i = 0; i < ball.size(); ++i)
         nearest[i] = std::min(nearest[i], (pm.V().row(ball[i]) - pm.V().row(x)).squaredNorm());
-      PointShape sx = point_shape(pose, pose.geodesic->distance({x}), o);
+      Eigen::VectorXd dx = pose.geodesic->distance({x});
+      PointShape sx = point_shape(pose, dx, o);
       const double c = shape_cost(sx, source_shape);
-      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx);
+      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx), best_dist = std::move(dx);
     }
     // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
     // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
     // samba sources 0.01 -> 0.03 off).
     if (!(best_cost < (round == 0 ? 0.8 : 1.0) * cost)) break;
-    vertex = best, shape = std::move(best_shape), cost = best_cost;
+    vertex = best, shape = std::move(best_shape), dist = std::move(best_dist), cost = best_cost;
   }
   // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
   // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
