@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
 #include "hskel/core/error.h"
 #include "hskel/core/peak_memory.h"
+#include "hskel/eval/count_wrong_sides.h"
 #include "hskel/io/write_mesh.h"
 #include "hskel/mesh/closest_point.h"
 #include "hskel/skeleton/pose_geometry.h"
@@ -169,24 +169,11 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
       bool shared = row.remeshed.ran;
       for (size_t k = 0; k < d.poses.size() && shared; ++k) shared = same_connectivity(d.poses[k], ref);
       if (shared) {
-        const int R = options.extract.reference;
-        std::vector<std::unique_ptr<ClosestPointQuery>> given_query;
-        for (const Mesh& m : d.poses) given_query.push_back(std::make_unique<ClosestPointQuery>(m));
-        // The given pose's vertex nearest remeshed pose k's extremity e: a material point, by index.
-        auto material_point = [&](size_t k, size_t e) {
-          return given_query[k]->nearest_vertex(poses[k].V().row(remeshed.poses[k].extremity_vertices[e]).transpose());
-        };
-        row.wrong_sides = 0;
-        for (size_t e = 0; e < remeshed.constraints.size(); ++e) {
-          const int point = material_point(R, e);
-          for (size_t k = 0; k < d.poses.size(); ++k) {
-            if (static_cast<int>(k) == R) continue;
-            const Mesh& m = d.poses[k];
-            ++row.side_checks;
-            const double off = (m.V().row(material_point(k, e)) - m.V().row(point)).norm();
-            if (off > 2.0 * options.tolerance * m.bbox_diagonal()) ++row.wrong_sides;
-          }
-        }
+        std::vector<std::vector<int>> extremities;
+        for (const PoseReport& p : remeshed.poses) extremities.push_back(p.extremity_vertices);
+        const SideCount sides =
+            count_wrong_sides(d.poses, poses, extremities, options.extract.reference, 2.0 * options.tolerance);
+        row.wrong_sides = sides.wrong, row.side_checks = sides.checks;
       }
     }
 
