@@ -7,15 +7,14 @@
 #include <Eigen/Geometry>
 
 #include "hskel/core/error.h"
+#include "hskel/mesh/closest_point.h"
 #include "hskel/mesh/icosphere.h"
 
 namespace hskel {
 namespace {
 
 int nearest_vertex(const Mesh& m, const Eigen::RowVector3d& x) {
-  Eigen::Index v = 0;
-  (m.V().rowwise() - x).rowwise().squaredNorm().minCoeff(&v);
-  return static_cast<int>(v);
+  return ClosestPointQuery(m).nearest_vertex(x.transpose());
 }
 
 TEST(CountWrongSides, SwappedTwinsAreCountedAndKeptOnesAreNot) {
