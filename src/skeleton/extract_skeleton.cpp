@@ -313,7 +313,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     res.poses[k].reeb_nodes = static_cast<int>(g.nodes.size());
     res.poses[k].reeb_key_nodes = static_cast<int>(g.key_nodes.size());
     res.poses[k].reeb_loops = g.num_loops;
-    trees[k] = skeleton_tree(g, res.poses[k].source_vertex, res.poses[k].extremity_vertices);
+    try {
+      trees[k] = skeleton_tree(g, res.poses[k].source_vertex, res.poses[k].extremity_vertices);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(pose_name(k) + ": " + e.what());
+    }
   });
   for (int k = 0; k < N; ++k)
     if (trees[k].dropped_loops > 0)

@@ -152,6 +152,52 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   return r;
 }
 
+int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
+                               const Eigen::MatrixXd& candidate_distance, double max_mismatch,
+                               const std::string& pose_name, std::vector<int>& assignment, double collapse) {
+  const int nr = static_cast<int>(cost.rows()), nc = static_cast<int>(cost.cols());
+  if (static_cast<int>(assignment.size()) != nr || reference_distance.rows() != nr ||
+      reference_distance.cols() != nr || candidate_distance.rows() != nc || candidate_distance.cols() != nc)
+    throw InvalidInput("separate_collapsed_matches: matrix and assignment sizes do not match");
+  for (int c : assignment)
+    if (c < 0 || c >= nc) throw InvalidInput("separate_collapsed_matches: assignment out of range");
+  auto ratio = [&](int i, int ci, int j, int cj) {
+    const double dr = reference_distance(i, j);
+    return dr > 0.0 ? candidate_distance(ci, cj) / dr : 1.0;
+  };
+  int moves = 0;
+  for (int round = 0; round < nr; ++round) {  // each round separates one pair
+    int wi = -1, wj = -1;
+    double worst = collapse;
+    for (int i = 0; i < nr; ++i)
+      for (int j = i + 1; j < nr; ++j) {
+        const double r = ratio(i, assignment[i], j, assignment[j]);
+        if (r < worst) worst = r, wi = i, wj = j;
+      }
+    if (wi < 0) break;
+    const int move = cost(wi, assignment[wi]) >= cost(wj, assignment[wj]) ? wi : wj;
+    int best = -1;
+    for (int c = 0; c < nc; ++c) {
+      if (std::find(assignment.begin(), assignment.end(), c) != assignment.end() || cost(move, c) > max_mismatch)
+        continue;
+      bool ok = true;
+      for (int j = 0; j < nr && ok; ++j)
+        if (j != move) ok = ratio(move, c, j, assignment[j]) >= collapse;
+      if (ok && (best < 0 || cost(move, c) < cost(move, best))) best = c;
+    }
+    if (best < 0) {
+      std::ostringstream msg;
+      msg << pose_name << ": extremities " << wi << " and " << wj << " of the reference both match one limb of the "
+          << "pose (their geodesic distance is " << worst << " of the reference's) and no other candidate fits; is "
+          << "the source mapped onto the right place? (give it per pose: --pose-sources)";
+      throw InvalidInput(msg.str());
+    }
+    assignment[move] = best;
+    ++moves;
+  }
+  return moves;
+}
+
 ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
                                  const HarmonicFieldOptions& options, double max_mismatch,
                                  const std::string& pose_name, int quantiles) {
@@ -206,6 +252,16 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
       throw InvalidInput(msg.str());
     }
   }
+  // Two extremities on one limb (measured: a remeshed cheburashka pose whose mapped source sat on the back of its
+  // head had both hands' constraints on one hand, 0.1 apart instead of 0.5 of sqrt(area); the harmonic function
+  // then had no maximum at one of them).
+  Eigen::MatrixXd ref_pair(nr, nr), cand_pair(nc, nc);
+  for (int i = 0; i < nr; ++i)
+    for (int j = 0; j < nr; ++j) ref_pair(i, j) = reference.distance[i][ref_ext[j].vertex] / sr;
+  for (int i = 0; i < nc; ++i)
+    for (int j = 0; j < nc; ++j) cand_pair(i, j) = pose_d[i][cand[j].vertex] / sp;
+  if (separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col) > 0)
+    for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
   // Mirror twins, read at the radii the reference chose for the pair; then the pairs whose assignment nearly ties,
   // most ambiguous first. An extremity is tested once.
   std::vector<std::pair<double, const MirrorPair*>> tests;

@@ -31,8 +31,20 @@ SkeletonTree skeleton_tree(const ReebGraph& g, int source_vertex, const std::vec
   if (t.root_node < 0)
     throw InvalidInput("skeleton tree: the source vertex " + std::to_string(source_vertex) +
                        " is not a minimum of the harmonic function");
-  if (label_of_node.size() != extremity_vertices.size())
-    throw InvalidInput("skeleton tree: some extremities are not maxima of the harmonic function");
+  if (label_of_node.size() != extremity_vertices.size()) {
+    std::set<int> found;
+    for (const auto& [node, label] : label_of_node) found.insert(label);
+    std::string which;
+    int missing = 0;
+    for (size_t l = 0; l < extremity_vertices.size(); ++l)
+      if (!found.count(static_cast<int>(l))) {
+        which += (which.empty() ? "" : ", ") + std::to_string(l) + " (vertex " + std::to_string(extremity_vertices[l]) + ")";
+        ++missing;
+      }
+    throw InvalidInput("skeleton tree: " + std::string(missing == 1 ? "extremity " : "extremities ") + which +
+                       (missing == 1 ? " is not a maximum" : " are not maxima") +
+                       " of the harmonic function (a constraint another one overrides: two extremities on one limb?)");
+  }
 
   // Branches between key nodes, traversed from the root (breadth first) to orient them.
   const std::vector<ReebBranch> rb = reeb_branches(g);

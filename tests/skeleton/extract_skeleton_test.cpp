@@ -351,6 +351,40 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
     }
   }
 }
+
+TEST(ExtractSkeleton, CheburashkaHandsStayOnTwoLimbsWhenItsSourceIsMappedAstray) {
+  // The benchmark's seed-3 triangulations of cheburashka's poses 0 and 2 (edge lengths 1.0576 and 0.9428 times
+  // the base). The source, on the round face, maps to the back of pose 2's head, and the extremity assignment then
+  // put both hands' constraints on one hand, 0.1 apart: the harmonic function had no maximum at one of them and
+  // the run failed ("some extremities are not maxima"). A pair that close is now split up.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  const std::vector<size_t> picked{0, 2};
+  const std::vector<double> factor{1.057579, 0.942782};
+  std::vector<Mesh> remeshed;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    const Mesh& m = d.poses[picked[i]];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
+    remeshed.push_back(isotropic_remesh(m, o));
+  }
+  const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1]};
+  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  ExtractOptions o;
+  o.refine = false;
+  ExtractResult r;
+  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o));
+  // Every extremity of pose 2 on the reference's limb: material points by index on the shared triangulation.
+  const ClosestPointQuery given0(d.poses[0]), given2(d.poses[2]);
+  const double diag = d.poses[2].bbox_diagonal();
+  for (size_t e = 0; e < r.constraints.size(); ++e) {
+    const int point = given0.nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
+    const int found = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].extremity_vertices[e]).transpose());
+    EXPECT_LT((d.poses[2].V().row(found) - d.poses[2].V().row(point)).norm(), 0.05 * diag)
+        << "extremity " << e << " of pose 2 is on another limb";
+  }
+}
 #endif
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {

@@ -6,6 +6,8 @@
 
 #include <set>
 
+#include "hskel/core/assignment.h"
+#include "hskel/core/error.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "test_support.h"
 
@@ -119,6 +121,38 @@ TEST(MatchExtremities, RadiiGiveOneOrientationEach) {
   for (const auto& x : o) EXPECT_LE(x.confidence, 1.0);
   // The whole closed surface: the integral of d(d_a) ^ d(d_b) vanishes (Stokes), up to discretisation.
   EXPECT_LT(o[3].confidence, 0.1);
+}
+
+TEST(MatchExtremities, TwoExtremitiesOnOneLimbAreSeparated) {
+  // Two reference hands 1.0 apart; candidates 0 and 1 are two maxima of one hand (0.1 apart), candidate 2 is the
+  // other hand. Each hand alone prefers a candidate on the first hand, so the assignment takes both.
+  Eigen::MatrixXd cost(2, 3);
+  cost << 0.10, 0.15, 0.30,  //
+      0.20, 0.12, 0.25;
+  Eigen::MatrixXd ref(2, 2), cand(3, 3);
+  ref << 0.0, 1.0, 1.0, 0.0;
+  cand << 0.0, 0.1, 0.95,  //
+      0.1, 0.0, 0.9,       //
+      0.95, 0.9, 0.0;
+  std::vector<int> a = min_cost_assignment(cost);
+  ASSERT_EQ(a, (std::vector<int>{0, 1}));
+  EXPECT_EQ(separate_collapsed_matches(cost, ref, cand, 0.5, "pose 3", a), 1);
+  // The costlier of the pair (hand 1, 0.12 against 0.10) moves to the other hand.
+  EXPECT_EQ(a, (std::vector<int>{0, 2}));
+  // Already apart: unchanged.
+  EXPECT_EQ(separate_collapsed_matches(cost, ref, cand, 0.5, "pose 3", a), 0);
+  EXPECT_EQ(a, (std::vector<int>{0, 2}));
+  // No candidate left within max_mismatch (the other hand costs 0.25 and 0.30): a clear error naming the pose.
+  a = {0, 1};
+  try {
+    separate_collapsed_matches(cost, ref, cand, 0.2, "pose 3", a);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("pose 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one limb"), std::string::npos) << e.what();
+  }
+  // Mismatched sizes are refused.
+  EXPECT_THROW(separate_collapsed_matches(cost, ref, Eigen::MatrixXd::Zero(2, 2), 0.5, "pose 3", a), InvalidInput);
 }
 
 }  // namespace

@@ -82,6 +82,15 @@ TEST(SkeletonTree, MissingExtremityOrSourceThrows) {
   const Tips t = tips_of(m, g);
   EXPECT_THROW(skeleton_tree(g, t.left, {t.right}), InvalidInput);    // the source is not a minimum
   EXPECT_THROW(skeleton_tree(g, t.source, {t.source}), InvalidInput);  // an extremity is not a maximum
+  // The message names the extremity that is not a maximum (its index and vertex), not the ones that are.
+  try {
+    skeleton_tree(g, t.source, {t.left, t.source});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("extremity 1 (vertex " + std::to_string(t.source) + ")"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("0 (vertex"), std::string::npos) << msg;
+  }
 }
 
 }  // namespace

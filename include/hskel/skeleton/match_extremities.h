@@ -86,8 +86,22 @@ ReferenceExtremities reference_extremities(const PoseGeometry& reference, int re
                                            const std::vector<Extremity>& extremities, int quantiles = 24,
                                            double mirror_tolerance = 0.05);
 
+// Two extremities matched to one limb. The assignment weighs each extremity on its own, so it can take two
+// Poisson maxima of one hand and leave the other hand's unused. Geodesic distances between extremities are
+// near-isometric, so a matched pair whose pose distance is under `collapse` times the reference's is wrong.
+// The costlier of the two then takes the cheapest unused candidate (cost <= max_mismatch) that is at least that
+// far from every other matched extremity, until no pair is that close.
+//   cost: reference extremities x candidates; reference_distance: between reference extremities;
+//   candidate_distance: between candidates (both over sqrt(area) of their shape); assignment: per reference
+//   extremity, its candidate, updated in place. Returns the number of reassignments; throws InvalidInput
+//   naming `pose_name` when no candidate fits.
+int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
+                               const Eigen::MatrixXd& candidate_distance, double max_mismatch,
+                               const std::string& pose_name, std::vector<int>& assignment, double collapse = 0.5);
+
 // Throws InvalidInput naming `pose_name` when the pose has fewer candidate extremities than the reference, or
-// a pair's cost exceeds max_mismatch (different characters, a merged limb).
+// a pair's cost exceeds max_mismatch (different characters, a merged limb), or two extremities match one limb
+// with no other candidate left (separate_collapsed_matches).
 ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
                                  const HarmonicFieldOptions& options, double max_mismatch,
                                  const std::string& pose_name, int quantiles = 24);
