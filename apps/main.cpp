@@ -226,6 +226,9 @@ int main(int argc, char** argv) {
   extract->add_option("--junction-merge", x_opts.junction_merge,
                       "Junctions less than this many body radii apart along the body's axis are one joint")
       ->capture_default_str();
+  extract->add_option("--kink-reach", x_opts.joint_kink_reach,
+                      "A joint moves at most this far (arc length / sqrt(area)) to where its branch bends; 0: off")
+      ->capture_default_str();
   extract->add_option("--junction-reach", x_opts.junction_reach,
                       "A junction moves at most this many body radii from its Reeb node to where the axes meet")
       ->capture_default_str();

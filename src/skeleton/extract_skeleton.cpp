@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -14,6 +15,7 @@
 #include "hskel/core/parallel_for.h"
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
+#include "hskel/skeleton/place_at_kinks.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/skeleton/skeleton_tree.h"
 
@@ -172,6 +174,7 @@ bool ExtractOptions::is_valid(std::string* why) const {
     return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
   if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
   if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
+  if (!(joint_kink_reach >= 0.0)) return fail("joint_kink_reach must be >= 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -572,7 +575,21 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (count[u] == static_cast<int>(members.size()))
         us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
-    for (int t : local_maxima(seq, sv, al, options.suppression, options.joint_threshold)) {
+    std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
+    if (options.joint_kink_reach > 0.0 && !maxima.empty()) {
+      std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
+      for (int m : members) {
+        std::map<int, int> t_of;
+        for (size_t t = 0; t < corr[m].size(); ++t) t_of[corr[m][t].uniform_index] = static_cast<int>(t);
+        for (int k = 0; k < N; ++k) {
+          std::vector<Eigen::Vector3d> path;
+          for (int u : us) path.push_back(corr[m][t_of[u]].curve[k]->center);
+          paths.push_back(std::move(path));
+        }
+      }
+      maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, paths);
+    }
+    for (int t : maxima) {
       for (int m : members) candidates[m].push_back(us[t]);
       found += " " + std::to_string(us[t]) + " (score " + std::to_string(seq[t]) + ")";
     }

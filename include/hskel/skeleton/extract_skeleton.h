@@ -63,6 +63,14 @@ struct ExtractOptions {
   double joint_threshold = 0.3;
   double articulation_window = 2.0;
   double articulation_scale_degrees = 60.0;
+  // A joint found at a maximum of S is then placed where its branch bends: within +-joint_kink_reach (arc
+  // length / sqrt(area)) of the maximum, at the isocurve that splits the centre path between its neighbouring
+  // joints (or the branch's ends) into the two stretches nearest to straight lines, summed over the poses and the
+  // symmetric branches. S is a maximum over the poses of per-isocurve terms, so its peak moves with the
+  // triangulation's noise; the split weighs every centre of both stretches. Measured over three remeshings
+  // (benchmark seeds 1-3): synthetic figure CD-J2J to the truth 0.0140 -> 0.0115 (poses as given), 0.0155 ->
+  // 0.0142 (remeshed); mean triangulation invariance of the ten real sets 0.0143 -> 0.0138. 0: off.
+  double joint_kink_reach = 0.02;
   // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
   // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
   bool branch_root_joints = true;

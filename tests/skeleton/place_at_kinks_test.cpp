@@ -1,0 +1,67 @@
+// Joints placed at the bends of their branch: paths of centres with a known bend.
+#include "hskel/skeleton/place_at_kinks.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hskel/core/error.h"
+
+namespace hskel {
+namespace {
+
+// 41 positions 0.01 apart, starting along x; at each (position, degrees) of `turns` the path turns in the xy plane.
+std::vector<Eigen::Vector3d> turned_path(const std::vector<std::pair<int, double>>& turns) {
+  std::vector<Eigen::Vector3d> p{Eigen::Vector3d::Zero()};
+  double heading = 0.0;
+  for (int q = 1; q <= 40; ++q) {
+    for (const auto& [at, degrees] : turns)
+      if (q - 1 == at) heading += degrees * M_PI / 180.0;
+    p.push_back(p.back() + 0.01 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
+  }
+  return p;
+}
+std::vector<Eigen::Vector3d> bent_path(int bend, double degrees) { return turned_path({{bend, degrees}}); }
+
+std::vector<double> arc() {
+  std::vector<double> s;
+  for (int q = 0; q <= 40; ++q) s.push_back(0.01 * q);
+  return s;
+}
+
+TEST(PlaceAtKinks, MaximumMovesToTheBendWithinReach) {
+  // The reference pose is straight, the other bends by 60 degrees at position 25.
+  const std::vector<std::vector<Eigen::Vector3d>> paths{bent_path(40, 0.0), bent_path(25, 60.0)};
+  const std::vector<bool> all(41, true);
+  EXPECT_EQ(place_at_kinks({22}, arc(), all, 0.05, paths), (std::vector<int>{25}));
+  // Within 0.02 of position 22 the nearest to the bend is 24.
+  EXPECT_EQ(place_at_kinks({22}, arc(), all, 0.02, paths), (std::vector<int>{24}));
+  // The bend itself is in a margin: the next best position beside it.
+  std::vector<bool> margin = all;
+  margin[25] = false;
+  const int moved = place_at_kinks({22}, arc(), margin, 0.05, paths)[0];
+  EXPECT_TRUE(moved == 24 || moved == 26) << moved;
+  // Two bends, at 12 and 28: each maximum goes to its own, the other bounding its stretches.
+  const std::vector<std::vector<Eigen::Vector3d>> two{bent_path(40, 0.0), turned_path({{12, 40.0}, {28, -50.0}})};
+  EXPECT_EQ(place_at_kinks({10, 30}, arc(), all, 0.05, two), (std::vector<int>{12, 28}));
+}
+
+TEST(PlaceAtKinks, StraightBranchKeepsItsMaximum) {
+  const std::vector<std::vector<Eigen::Vector3d>> paths{bent_path(40, 0.0), bent_path(40, 0.0)};
+  EXPECT_EQ(place_at_kinks({17}, arc(), std::vector<bool>(41, true), 0.05, paths), (std::vector<int>{17}));
+  EXPECT_NEAR(line_residual(paths, 0, 40), 0.0, 1e-20);
+  EXPECT_GT(line_residual({bent_path(20, 90.0)}, 0, 40), 1e-3);
+  EXPECT_NEAR(line_residual({bent_path(20, 90.0)}, 0, 20), 0.0, 1e-20);  // the straight stretch before the bend
+}
+
+TEST(PlaceAtKinks, MismatchedSizesThrow) {
+  const std::vector<std::vector<Eigen::Vector3d>> paths{bent_path(25, 60.0)};
+  const std::vector<bool> all(41, true);
+  EXPECT_THROW(place_at_kinks({22}, arc(), std::vector<bool>(40, true), 0.05, paths), InvalidInput);
+  EXPECT_THROW(place_at_kinks({22}, arc(), all, 0.05, {bent_path(25, 60.0), {}}), InvalidInput);
+  EXPECT_THROW(place_at_kinks({30, 22}, arc(), all, 0.05, paths), InvalidInput);
+  EXPECT_THROW(place_at_kinks({41}, arc(), all, 0.05, paths), InvalidInput);
+}
+
+}  // namespace
+}  // namespace hskel
