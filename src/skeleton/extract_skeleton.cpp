@@ -278,7 +278,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     return matched[k].distance.empty() ? ref_ext.from_source : matched[k].from_source;
   };
   res.f.resize(N);
-  std::vector<int> swaps(N, 0);
+  std::vector<int> swaps(N, 0), separated(N, 0);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
@@ -291,6 +291,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       pr.extremity_vertices = matched[k].vertices;
       pr.extremity_mismatch = matched[k].max_mismatch;
       swaps[k] = matched[k].mirror_swaps;
+      separated[k] = matched[k].separated;
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
@@ -298,6 +299,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   });
   for (int k = 0; k < N; ++k) {
     if (swaps[k] > 0) reporter.debug(pose_name(k) + ": " + std::to_string(swaps[k]) + " mirror pair(s) swapped");
+    if (separated[k] > 0)
+      reporter.warn(pose_name(k) + ": " + std::to_string(separated[k]) +
+                    " extremity(ies) matched to a limb another one had taken were moved to another candidate; if "
+                    "the skeleton looks wrong there, check this pose's source (--pose-sources)");
     if (res.poses[k].excluded_vertices > 0)
       reporter.warn(pose_name(k) + ": " + std::to_string(res.poses[k].excluded_vertices) +
                     " vertices on other components (small shells) are left out of the skeleton");

@@ -260,7 +260,8 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
     for (int j = 0; j < nr; ++j) ref_pair(i, j) = reference.distance[i][ref_ext[j].vertex] / sr;
   for (int i = 0; i < nc; ++i)
     for (int j = 0; j < nc; ++j) cand_pair(i, j) = pose_d[i][cand[j].vertex] / sp;
-  if (separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col) > 0)
+  out.separated = separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col);
+  if (out.separated > 0)
     for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
   // Mirror twins, read at the radii the reference chose for the pair; then the pairs whose assignment nearly ties,
   // most ambiguous first. An extremity is tested once.

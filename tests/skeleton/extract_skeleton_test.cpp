@@ -373,8 +373,17 @@ TEST(ExtractSkeleton, CheburashkaHandsStayOnTwoLimbsWhenItsSourceIsMappedAstray)
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
   o.refine = false;
+  std::vector<std::string> warnings;
+  Reporter rep;
+  rep.on_log = [&](LogLevel level, const std::string& m) {
+    if (level == LogLevel::warning) warnings.push_back(m);
+  };
   ExtractResult r;
-  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o));
+  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o, rep));
+  // The user is told which pose had its match repaired.
+  bool told = false;
+  for (const std::string& w : warnings) told = told || w.find("pose 1: 1 extremity") != std::string::npos;
+  EXPECT_TRUE(told) << (warnings.empty() ? "no warning" : warnings[0]);
   // Every extremity of pose 2 on the reference's limb: material points by index on the shared triangulation.
   const ClosestPointQuery given0(d.poses[0]), given2(d.poses[2]);
   const double diag = d.poses[2].bbox_diagonal();

@@ -29,6 +29,7 @@ struct ExtremityMatch {
   std::vector<int> vertices;  // per reference extremity, the pose's vertex
   double max_mismatch = 0.0;  // largest cost of a matched pair
   int mirror_swaps = 0;       // mirror pairs swapped by the orientation test
+  int separated = 0;          // extremities moved off a limb another one was matched to (separate_collapsed_matches)
   // The distance fields the matching computed, for later stages: per reference extremity, the geodesic
   // distance from its matched vertex; and from the pose's source.
   std::vector<Eigen::VectorXd> distance;
