@@ -565,9 +565,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     // Combined score over the members at the uniform indices they all have; arc length of the first member.
     std::map<int, double> combined, arc_of;
     std::map<int, int> count, ok;
-    for (int m : members)
-      for (size_t t = 0; t < corr[m].size(); ++t) {
-        const int u = corr[m][t].uniform_index;
+    std::vector<std::map<int, int>> t_of(members.size());  // per member, uniform index -> its isocurve
+    for (size_t i = 0; i < members.size(); ++i)
+      for (size_t t = 0; t < corr[members[i]].size(); ++t) {
+        const int m = members[i], u = corr[m][t].uniform_index;
+        t_of[i][u] = static_cast<int>(t);
         combined[u] = std::max(combined[u], score[m][t]);
         if (m == members[0]) arc_of[u] = arc[m][t];
         ++count[u];
@@ -583,15 +585,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
     if (options.joint_kink_reach > 0.0 && !maxima.empty()) {
       std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
-      for (int m : members) {
-        std::map<int, int> t_of;
-        for (size_t t = 0; t < corr[m].size(); ++t) t_of[corr[m][t].uniform_index] = static_cast<int>(t);
+      for (size_t i = 0; i < members.size(); ++i)
         for (int k = 0; k < N; ++k) {
           std::vector<Eigen::Vector3d> path;
-          for (int u : us) path.push_back(corr[m][t_of[u]].curve[k]->center);
+          for (int u : us) path.push_back(corr[members[i]][t_of[i].at(u)].curve[k]->center);
           paths.push_back(std::move(path));
         }
-      }
       maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, paths);
     }
     for (int t : maxima) {
