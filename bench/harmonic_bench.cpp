@@ -70,7 +70,7 @@ void BM_HeatGeodesicFactor(benchmark::State& state) {
   if (!setup(state, m)) return;
   const MeshOperators ops = mesh_operators(*m);
   for (auto _ : state) {
-    HeatGeodesicSolver solver(*m, ops.L, ops.vertex_area);
+    HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area);
     benchmark::DoNotOptimize(&solver);
   }
 }
@@ -79,7 +79,7 @@ void BM_HeatGeodesicQuery(benchmark::State& state) {
   const Mesh* m;
   if (!setup(state, m)) return;
   const MeshOperators ops = mesh_operators(*m);
-  const HeatGeodesicSolver solver(*m, ops.L, ops.vertex_area);
+  const HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area);
   const int source = horse_nose(*m);
   for (auto _ : state) benchmark::DoNotOptimize(solver.distance({source}));
 }

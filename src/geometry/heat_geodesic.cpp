@@ -1,20 +1,25 @@
 #include "hskel/geometry/heat_geodesic.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/cotan_laplacian.h"
-#include "hskel/geometry/gradient.h"
 #include "hskel/geometry/mass_matrix.h"
 
 namespace hskel {
 
-HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatrix<double>& L,
-                                       const Eigen::VectorXd& vertex_area, const HeatGeodesicOptions& options)
+HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangulation& triangulation,
+                                       const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
+                                       const HeatGeodesicOptions& options)
     : mesh_(&mesh) {
   if (L.rows() != mesh.num_vertices() || vertex_area.size() != mesh.num_vertices())
     throw InvalidInput("HeatGeodesicSolver: L and vertex_area must match the mesh's vertex count");
+  if (triangulation.F.rows() != triangulation.l.rows() ||
+      (triangulation.F.size() > 0 && (triangulation.F.minCoeff() < 0 || triangulation.F.maxCoeff() >= mesh.num_vertices())))
+    throw InvalidInput("HeatGeodesicSolver: the triangulation does not match the mesh's vertices");
   if (!(options.t_factor > 0.0)) throw InvalidInput("HeatGeodesicOptions: t_factor must be positive");
   const double h = options.t_factor * mesh.mean_edge_length();
   const double t = h * h;
@@ -50,18 +55,13 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatr
   fixed.insert(fixed.end(), unreferenced.begin(), unreferenced.end());
   if (options.own_poisson_solver) poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
 
-  const auto& V = mesh.V();
-  const auto& F = mesh.F();
-  cot_.resize(F.rows(), 3);
-  for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
-    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-    const double dbl = n.norm();
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d a = V.row(F(f, (k + 1) % 3)) - V.row(F(f, k));
-      const Eigen::Vector3d b = V.row(F(f, (k + 2) % 3)) - V.row(F(f, k));
-      cot_(f, k) = dbl > 0.0 ? 0.5 * a.dot(b) / dbl : 0.0;
-    }
+  F_ = triangulation.F;
+  cot_ = half_cotangents(triangulation);
+  layout_.resize(F_.rows(), 3);
+  for (int f = 0; f < F_.rows(); ++f) {
+    const double l0 = triangulation.l(f, 0), l1 = triangulation.l(f, 1), l2 = triangulation.l(f, 2);
+    const double x2 = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
+    layout_.row(f) << l0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2));
   }
 }
 
@@ -80,22 +80,25 @@ Eigen::VectorXd HeatGeodesicSolver::divergence(const std::vector<int>& sources) 
   }
   const Eigen::VectorXd u = heat_->solve(delta);
 
-  // Normalised gradient per face and its integrated divergence per vertex.
-  const auto& V = mesh.V();
-  const auto& F = mesh.F();
+  // Normalised gradient per face, in the face's own plane layout, and its integrated divergence per vertex.
   Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
-  const Eigen::MatrixX3d G = face_gradient(mesh, u);
-  for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d g = G.row(f);
+  for (int f = 0; f < F_.rows(); ++f) {
+    const double area2 = layout_(f, 0) * layout_(f, 2);  // twice the area
+    if (!(area2 > 0.0)) continue;
+    const Eigen::Vector2d P[3] = {{0.0, 0.0}, {layout_(f, 0), 0.0}, {layout_(f, 1), layout_(f, 2)}};
+    // grad u = 1 / (2 A) sum_i u_i rot90(e_i), e_i the side opposite corner i, counter-clockwise.
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector2d e = P[(i + 2) % 3] - P[(i + 1) % 3];
+      g += u[F_(f, i)] * Eigen::Vector2d(-e.y(), e.x());
+    }
     const double gn = g.norm();
     if (!(gn > 0.0)) continue;
-    const Eigen::Vector3d X = -g / gn;
+    const Eigen::Vector2d X = -g / gn;
     for (int k = 0; k < 3; ++k) {
-      const int i = F(f, k);
-      const Eigen::Vector3d e1 = V.row(F(f, (k + 1) % 3)) - V.row(i);
-      const Eigen::Vector3d e2 = V.row(F(f, (k + 2) % 3)) - V.row(i);
+      const Eigen::Vector2d e1 = P[(k + 1) % 3] - P[k], e2 = P[(k + 2) % 3] - P[k];
       // cot_(f, j) is already halved: 1/2 (cot theta_2 e1.X + cot theta_1 e2.X).
-      div[i] += cot_(f, (k + 2) % 3) * e1.dot(X) + cot_(f, (k + 1) % 3) * e2.dot(X);
+      div[F_(f, k)] += cot_(f, (k + 2) % 3) * e1.dot(X) + cot_(f, (k + 1) % 3) * e2.dot(X);
     }
   }
   return div;
@@ -134,9 +137,10 @@ Eigen::VectorXd HeatGeodesicSolver::finish(Eigen::VectorXd phi, const std::vecto
 }
 
 Eigen::VectorXd heat_geodesic_distance(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {
-  const Eigen::SparseMatrix<double> L = cotan_laplacian(mesh);
+  const IntrinsicTriangulation T = intrinsic_delaunay(mesh);
+  const Eigen::SparseMatrix<double> L = cotan_laplacian(T, mesh.num_vertices());
   const Eigen::VectorXd area = vertex_areas(mesh);
-  return HeatGeodesicSolver(mesh, L, area, options).distance({source});
+  return HeatGeodesicSolver(mesh, T, L, area, options).distance({source});
 }
 
 }  // namespace hskel

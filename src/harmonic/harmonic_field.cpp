@@ -64,9 +64,10 @@ bool HarmonicFieldOptions::is_valid(std::string* why) const {
 
 MeshOperators mesh_operators(const Mesh& mesh) {
   MeshOperators ops;
-  ops.L = cotan_laplacian(mesh);
+  ops.triangulation = intrinsic_delaunay(mesh);
+  ops.L = cotan_laplacian(ops.triangulation, mesh.num_vertices());
   ops.vertex_area = vertex_areas(mesh);
-  ops.mean_curvature = mean_curvature(mesh, ops.L, ops.vertex_area);
+  ops.mean_curvature = mean_curvature(mesh, cotan_laplacian(mesh), ops.vertex_area);
   ops.gaussian_curvature = gaussian_curvature(mesh, ops.vertex_area);
   return ops;
 }
@@ -246,7 +247,7 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   // radius, which neither the clustering nor the symmetry test notices.
   HeatGeodesicOptions go = options.geodesic;
   go.own_poisson_solver = false;
-  const HeatGeodesicSolver geodesic(mesh, r.operators.L, r.operators.vertex_area, go);
+  const HeatGeodesicSolver geodesic(mesh, r.operators.triangulation, r.operators.L, r.operators.vertex_area, go);
   const Eigen::VectorXd from_source = geodesic.distance_with(*poisson_solver, {source});
   r.extremities = find_extremities(mesh, r.operators, r.poisson, source, from_source, options);
   r.seconds_extremities = seconds_since(t0);

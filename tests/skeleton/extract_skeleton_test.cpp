@@ -352,11 +352,13 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   }
 }
 
-TEST(ExtractSkeleton, CheburashkaHandsStayOnTwoLimbsWhenItsSourceIsMappedAstray) {
+TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
   // The benchmark's seed-3 triangulations of cheburashka's poses 0 and 2 (edge lengths 1.0576 and 0.9428 times
-  // the base). The source, on the round face, maps to the back of pose 2's head, and the extremity assignment then
-  // put both hands' constraints on one hand, 0.1 apart: the harmonic function had no maximum at one of them and
-  // the run failed ("some extremities are not maxima"). A pair that close is now split up.
+  // the base). With the heat-method distances on the mesh's own (obtuse) triangles the source, on the round face,
+  // mapped to the back of pose 2's head, and the extremity assignment then put both hands' constraints on one
+  // hand, 0.1 apart: the harmonic function had no maximum at one of them and the run failed ("some extremities
+  // are not maxima"). Such a pair is now split up (MatchExtremities.TwoExtremitiesOnOneLimbAreSeparated), and
+  // through the intrinsic Delaunay triangulation the source maps onto the face.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
@@ -373,20 +375,17 @@ TEST(ExtractSkeleton, CheburashkaHandsStayOnTwoLimbsWhenItsSourceIsMappedAstray)
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
   o.refine = false;
-  std::vector<std::string> warnings;
-  Reporter rep;
-  rep.on_log = [&](LogLevel level, const std::string& m) {
-    if (level == LogLevel::warning) warnings.push_back(m);
-  };
   ExtractResult r;
-  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o, rep));
-  // The user is told which pose had its match repaired.
-  bool told = false;
-  for (const std::string& w : warnings) told = told || w.find("pose 1: 1 extremity") != std::string::npos;
-  EXPECT_TRUE(told) << (warnings.empty() ? "no warning" : warnings[0]);
-  // Every extremity of pose 2 on the reference's limb: material points by index on the shared triangulation.
+  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o));
   const ClosestPointQuery given0(d.poses[0]), given2(d.poses[2]);
   const double diag = d.poses[2].bbox_diagonal();
+  // The source of pose 2 at the reference's material point (vertex indices name material points on the shared
+  // triangulation of the poses as given).
+  const int mapped = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].source_vertex).transpose());
+  const double source_error = (d.poses[2].V().row(mapped) - d.poses[2].V().row(d.source_vertex)).norm() / diag;
+  std::printf("cheburashka seed-3 pose 2: source %.4f of the diagonal from the reference's\n", source_error);
+  EXPECT_LT(source_error, 0.05);
+  // Every extremity of pose 2 on the reference's limb.
   for (size_t e = 0; e < r.constraints.size(); ++e) {
     const int point = given0.nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
     const int found = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].extremity_vertices[e]).transpose());

@@ -6,6 +6,9 @@
 // Both systems are factored once in HeatGeodesicSolver; each query is two back-substitutions.
 // Several components: the Poisson system pins one vertex per component; vertices of a component without
 // a source get +infinity.
+// Steps 2 and 3 run on a triangulation given by edge lengths (each face laid out in the plane), so that they
+// use the same triangles as L: the mesh's own, or its intrinsic Delaunay triangulation
+// (hskel/geometry/intrinsic_delaunay.h), which keeps the distance accurate on meshes full of obtuse faces.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "hskel/geometry/intrinsic_delaunay.h"
 #include "hskel/mesh/mesh.h"
 #include "hskel/solver/cholesky_solver.h"
 
@@ -29,8 +33,12 @@ struct HeatGeodesicOptions {
 
 class HeatGeodesicSolver {
  public:
-  // L: cotan Laplacian of mesh, vertex_area: lumped mass (both reused, not recomputed). Throws SolverFailure.
-  HeatGeodesicSolver(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
+  // triangulation: the mesh's faces with their lengths (extrinsic_triangulation) or its intrinsic Delaunay
+  // triangulation; L: the cotan Laplacian of that triangulation; vertex_area: lumped mass (all reused, not
+  // recomputed; the triangulation is copied). Throws InvalidInput when the sizes do not match the mesh,
+  // SolverFailure when a factorisation fails.
+  HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangulation& triangulation,
+                     const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
                      const HeatGeodesicOptions& options = {});
   ~HeatGeodesicSolver();
 
@@ -50,10 +58,13 @@ class HeatGeodesicSolver {
 
   std::unique_ptr<CholeskySolver> heat_, poisson_;
   std::vector<int> pins_;               // one vertex per component for the Poisson solve
+  Eigen::MatrixX3i F_;                  // the triangulation's faces
   Eigen::MatrixX3d cot_;                // #F by 3: 1/2 cot of the angle at each corner
+  Eigen::MatrixX3d layout_;             // #F by 3: corner 1 at (x1, 0), corner 2 at (x2, y2), corner 0 at 0
 };
 
-// One-call form: builds L, M and the solver, returns the distance from `source`.
+// One-call form: builds the intrinsic Delaunay triangulation, its L, M and the solver; returns the distance
+// from `source`.
 Eigen::VectorXd heat_geodesic_distance(const Mesh& mesh, int source, const HeatGeodesicOptions& options = {});
 
 }  // namespace hskel

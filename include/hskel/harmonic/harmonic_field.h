@@ -29,6 +29,7 @@
 
 #include "hskel/core/reporter.h"
 #include "hskel/geometry/heat_geodesic.h"
+#include "hskel/geometry/intrinsic_delaunay.h"
 #include "hskel/mesh/mesh.h"
 #include "hskel/solver/cholesky_solver.h"
 
@@ -61,7 +62,11 @@ struct Extremity {
 
 // The per-mesh operators, built once and shared by every stage (STYLE.md "Factor once").
 struct MeshOperators {
-  Eigen::SparseMatrix<double> L;   // cotangent Laplacian (PSD)
+  // The intrinsic Delaunay triangulation of the mesh (hskel/geometry/intrinsic_delaunay.h). L is its cotan
+  // Laplacian: the Poisson, harmonic and heat-geodesic solves then do not depend on how obtuse the mesh's own
+  // triangles are. The mean curvature, an extrinsic quantity, comes from the mesh's own cotan Laplacian.
+  IntrinsicTriangulation triangulation;
+  Eigen::SparseMatrix<double> L;   // cotangent Laplacian of `triangulation` (PSD)
   Eigen::VectorXd vertex_area;     // lumped mass
   Eigen::VectorXd mean_curvature;  // signed H
   Eigen::VectorXd gaussian_curvature;

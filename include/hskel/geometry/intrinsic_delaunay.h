@@ -1,0 +1,59 @@
+// Intrinsic Delaunay triangulation (Bobenko and Springborn 2007; Fisher et al. 2007, "An algorithm for the
+// construction of intrinsic Delaunay triangulations with applications to digital geometry processing").
+//
+// The same surface and the same vertices, but its edges are re-chosen by flips, measured by their length along
+// the surface, until every interior edge is Delaunay (its two opposite angles sum to at most pi). Its cotan
+// Laplacian has no negative weights, so the Poisson, harmonic and heat-geodesic solves give the same functions
+// on a sculpted mesh full of obtuse slivers as on a clean remeshing of it. Measured on the shared poses as given
+// (50-60% of their faces obtuse): heat-method distances 3-5% short of the exact polyhedral geodesics, against
+// under 1.5% on the poses remeshed, which moved every joint placed by distance along a limb.
+//
+// Extrinsic quantities (mean curvature from L x, normals) stay on the mesh's own triangles: an intrinsic edge is
+// a geodesic across faces, not a segment in space.
+//
+// Written by hand: no library in Debian provides it (CGAL's intrinsic mode is internal to its GPL heat method).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <string>
+
+#include "hskel/mesh/mesh.h"
+
+namespace hskel {
+
+struct IntrinsicTriangulation {
+  Eigen::MatrixX3i F;  // #F by 3 vertex indices, counter-clockwise as in the mesh (after flips an edge may join
+                       // a vertex to itself or two faces may share two edges: the faces are kept by corner)
+  Eigen::MatrixX3d l;  // #F by 3 intrinsic length of the side from corner k to corner (k + 1) % 3
+  int flips = 0;       // edges flipped
+};
+
+struct IntrinsicDelaunayOptions {
+  // An edge is flipped when the cotangents of its opposite angles sum to less than -tolerance.
+  double tolerance = 1e-10;
+  // Upper bound on flips, in flips per edge (the algorithm terminates on its own; this guards round-off).
+  int max_flips_per_edge = 50;
+
+  bool is_valid(std::string* why) const;
+};
+
+// Flips the mesh's interior manifold edges until all are Delaunay. Boundary and non-manifold edges, and edges
+// whose two faces are not consistently oriented, are never flipped. Degenerate faces (zero area) are kept as
+// they are and never flipped across. Throws InvalidInput for invalid options.
+IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelaunayOptions& options = {});
+
+// The triangulation's own lengths: the mesh's faces and edge lengths, no flip.
+IntrinsicTriangulation extrinsic_triangulation(const Mesh& mesh);
+
+// Cotan Laplacian (same convention as cotan_laplacian: L = -Delta, PSD, L 1 = 0) of a triangulation given by
+// lengths, num_vertices by num_vertices. Degenerate faces contribute nothing.
+Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int num_vertices);
+
+// Half the cotangent of the angle at each corner (#F by 3), from the lengths; 0 for degenerate faces.
+Eigen::MatrixX3d half_cotangents(const IntrinsicTriangulation& T);
+
+// The fraction of interior edges of the mesh's own triangulation that are not Delaunay (for reports).
+double non_delaunay_fraction(const Mesh& mesh);
+
+}  // namespace hskel

@@ -1,0 +1,153 @@
+// Intrinsic Delaunay triangulation: on a flat mesh it is the planar Delaunay triangulation of the same points
+// (every edge as long as the straight segment between its ends, every interior edge Delaunay), its Laplacian
+// keeps linear precision; a Delaunay mesh is left alone; on a sphere meshed with obtuse slivers the heat method through
+// it stays close to the great-circle distance where the mesh's own triangles do not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "hskel/core/error.h"
+#include "hskel/geometry/cotan_laplacian.h"
+#include "hskel/geometry/heat_geodesic.h"
+#include "hskel/geometry/intrinsic_delaunay.h"
+#include "hskel/geometry/mass_matrix.h"
+#include "test_support.h"
+
+namespace hskel {
+namespace {
+
+// An n by n grid on the unit square, sheared (x += shear y) and split along each cell's long diagonal: most
+// faces are obtuse and most interior edges are not Delaunay.
+Mesh sheared_grid(int n, double shear) {
+  Eigen::MatrixX3d V((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << (i + shear * j) / n, static_cast<double>(j) / n, 0.0;
+  Eigen::MatrixX3i F(2 * n * n, 3);
+  int f = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      // With a positive shear the diagonal a-d is the long one.
+      F.row(f++) << a, b, d;
+      F.row(f++) << a, d, c;
+    }
+  return Mesh(V, F);
+}
+
+// A sphere of `rings` latitude bands and `segments` longitudes, each band's longitudes turned by `twist` of a
+// segment against the band below, split along the long diagonals: thin obtuse triangles everywhere.
+Mesh twisted_uv_sphere(int rings, int segments, double twist) {
+  std::vector<Eigen::Vector3d> P{{0.0, 0.0, 1.0}};
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double theta = M_PI * r / rings, phi = 2.0 * M_PI * (s + twist * r) / segments;
+      P.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  P.emplace_back(0.0, 0.0, -1.0);
+  const int south = static_cast<int>(P.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  std::vector<Eigen::Vector3i> F;
+  for (int s = 0; s < segments; ++s) F.emplace_back(0, at(1, s), at(1, s + 1));
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const int a = at(r, s), b = at(r, s + 1), c = at(r + 1, s), d = at(r + 1, s + 1);
+      F.emplace_back(a, c, d);
+      F.emplace_back(a, d, b);
+    }
+  for (int s = 0; s < segments; ++s) F.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
+  Eigen::MatrixX3d V(P.size(), 3);
+  for (size_t i = 0; i < P.size(); ++i) V.row(i) = P[i].transpose();
+  Eigen::MatrixX3i FF(F.size(), 3);
+  for (size_t i = 0; i < F.size(); ++i) FF.row(i) = F[i].transpose();
+  return Mesh(V, FF);
+}
+
+double total_area(const IntrinsicTriangulation& T) {
+  double a = 0.0;
+  for (int f = 0; f < T.F.rows(); ++f) {
+    const double x = T.l(f, 0), y = T.l(f, 1), z = T.l(f, 2), s = 0.5 * (x + y + z);
+    a += std::sqrt(std::max(0.0, s * (s - x) * (s - y) * (s - z)));
+  }
+  return a;
+}
+
+TEST(IntrinsicDelaunay, FlatMeshBecomesThePlanarDelaunayTriangulation) {
+  const Mesh m = sheared_grid(10, 1.5);
+  EXPECT_GT(non_delaunay_fraction(m), 0.3);
+  const IntrinsicTriangulation T = intrinsic_delaunay(m);
+  EXPECT_GT(T.flips, 50);
+  EXPECT_EQ(T.F.rows(), m.num_faces());
+  // Flat and convex: every intrinsic edge is the straight segment between its ends.
+  double worst = 0.0;
+  for (int f = 0; f < T.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      worst = std::max(worst, std::abs(T.l(f, k) - (m.V().row(T.F(f, (k + 1) % 3)) - m.V().row(T.F(f, k))).norm()));
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-12);
+  // Linear precision: L annihilates constants, and the coordinates at interior vertices.
+  const Eigen::SparseMatrix<double> L = cotan_laplacian(T, m.num_vertices());
+  EXPECT_LT((L * Eigen::VectorXd::Ones(m.num_vertices())).cwiseAbs().maxCoeff(), 1e-9);
+  const Eigen::VectorXd Lx = L * m.V().col(0), Ly = L * m.V().col(1);
+  std::vector<bool> on_boundary(m.num_vertices(), false);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.is_boundary_edge(e)) on_boundary[m.E()(e, 0)] = on_boundary[m.E()(e, 1)] = true;
+  for (int i = 0; i < m.num_vertices(); ++i)
+    if (!on_boundary[i]) {
+      EXPECT_NEAR(Lx[i], 0.0, 1e-9) << "vertex " << i;
+      EXPECT_NEAR(Ly[i], 0.0, 1e-9) << "vertex " << i;
+    }
+  // Flat, the intrinsic triangles are straight triangles: as a mesh, every interior edge passes the Delaunay
+  // test (no negative cotan weight inside) and flipping again changes nothing.
+  const Mesh flipped(m.V(), T.F);
+  EXPECT_EQ(non_delaunay_fraction(flipped), 0.0);
+  EXPECT_EQ(intrinsic_delaunay(flipped).flips, 0);
+}
+
+TEST(IntrinsicDelaunay, DelaunayMeshIsLeftAlone) {
+  const Mesh m = test::icosphere(3);
+  EXPECT_EQ(non_delaunay_fraction(m), 0.0);
+  const IntrinsicTriangulation T = intrinsic_delaunay(m);
+  EXPECT_EQ(T.flips, 0);
+  EXPECT_EQ(T.F, m.F());
+  const Eigen::SparseMatrix<double> L = cotan_laplacian(T, m.num_vertices());
+  EXPECT_LT((Eigen::MatrixXd(L) - Eigen::MatrixXd(cotan_laplacian(m))).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(IntrinsicDelaunay, InvalidOptionsThrow) {
+  IntrinsicDelaunayOptions o;
+  o.tolerance = -1.0;
+  EXPECT_THROW(intrinsic_delaunay(test::icosphere(1), o), InvalidInput);
+  o = {};
+  o.max_flips_per_edge = 0;
+  EXPECT_THROW(intrinsic_delaunay(test::icosphere(1), o), InvalidInput);
+}
+
+TEST(HeatGeodesic, ObtuseSphereIsAccurateThroughTheIntrinsicDelaunayTriangulation) {
+  const Mesh m = twisted_uv_sphere(24, 96, 0.5);
+  EXPECT_GT(non_delaunay_fraction(m), 0.3);
+  const int source = 1 + 11 * 96;  // on the band next to the equator
+  const Eigen::Vector3d s = m.V().row(source);
+  auto mean_relative_error = [&](const Eigen::VectorXd& d) {
+    double sum = 0.0;
+    int n = 0;
+    for (int i = 0; i < m.num_vertices(); ++i) {
+      const double exact = std::acos(std::clamp(s.dot(m.V().row(i)), -1.0, 1.0));
+      if (exact < 0.3) continue;
+      sum += std::abs(d[i] - exact) / exact, ++n;
+    }
+    return sum / n;
+  };
+  const Eigen::VectorXd area = vertex_areas(m);
+  const IntrinsicTriangulation own = extrinsic_triangulation(m);
+  const HeatGeodesicSolver plain(m, own, cotan_laplacian(m), area);
+  const double e_plain = mean_relative_error(plain.distance({source}));
+  const double e_idt = mean_relative_error(heat_geodesic_distance(m, source));
+  std::printf("twisted sphere: heat-method distance, mean relative error %.4f on its own triangles, %.4f through "
+              "its intrinsic Delaunay triangulation\n", e_plain, e_idt);
+  EXPECT_LT(e_idt, 0.5 * e_plain);
+  EXPECT_LT(e_idt, 0.02);
+}
+
+}  // namespace
+}  // namespace hskel
