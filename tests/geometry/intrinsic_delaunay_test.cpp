@@ -138,6 +138,10 @@ TEST(HeatGeodesic, ObtuseSphereIsAccurateThroughTheIntrinsicDelaunayTriangulatio
     }
     return sum / n;
   };
+  // A flip re-triangulates a flat quad: the area is kept exactly, curved surface or not.
+  const IntrinsicTriangulation T = intrinsic_delaunay(m);
+  EXPECT_GT(T.flips, 1000);
+  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
   const Eigen::VectorXd area = vertex_areas(m);
   const IntrinsicTriangulation own = extrinsic_triangulation(m);
   const HeatGeodesicSolver plain(m, own, cotan_laplacian(m), area);
