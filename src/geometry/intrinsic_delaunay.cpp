@@ -110,6 +110,11 @@ IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelau
     const double ps = T.l(g, (m + 1) % 3), sq = T.l(g, (m + 2) % 3);
     const Side out_qr = tw(f, (k + 1) % 3), out_rp = tw(f, (k + 2) % 3);
     const Side out_ps = tw(g, (m + 1) % 3), out_sq = tw(g, (m + 2) % 3);
+    // Two faces that share a second edge (around a vertex of degree 2) are left as they are: the flip would make
+    // that edge join a face to itself.
+    bool shared = false;
+    for (const Side& o : {out_qr, out_rp, out_ps, out_sq}) shared = shared || o.f == f || o.f == g;
+    if (shared) continue;
     const double rx = (pq * pq + rp * rp - qr * qr) / (2.0 * pq);
     const double ry = std::sqrt(std::max(0.0, rp * rp - rx * rx));
     const double sx = (pq * pq + ps * ps - sq * sq) / (2.0 * pq);

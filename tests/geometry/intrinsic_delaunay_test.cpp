@@ -114,6 +114,36 @@ TEST(IntrinsicDelaunay, DelaunayMeshIsLeftAlone) {
   EXPECT_LT((Eigen::MatrixXd(L) - Eigen::MatrixXd(cotan_laplacian(m))).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(IntrinsicDelaunay, IrregularSphereStaysAValidTriangulation) {
+  // An icosphere whose vertices are slid far along the surface: slivers, valence-3 vertices whose faces can end up
+  // sharing two edges after flips. Every face must stay a real triangle and the area must be kept.
+  const Mesh ico = test::icosphere(3);
+  Eigen::MatrixX3d V = ico.V();
+  unsigned state = 12345;
+  auto uniform = [&] { return (state = state * 1103515245u + 12345u) / 4294967296.0 - 0.5; };
+  for (int i = 0; i < V.rows(); ++i) {
+    const Eigen::Vector3d p = V.row(i);
+    V.row(i) = (p + 0.12 * Eigen::Vector3d(uniform(), uniform(), uniform())).normalized().transpose();
+  }
+  const Mesh m(V, ico.F());
+  EXPECT_GT(non_delaunay_fraction(m), 0.05);
+  const IntrinsicTriangulation T = intrinsic_delaunay(m);
+  EXPECT_GT(T.flips, 50);
+  for (int f = 0; f < T.F.rows(); ++f) {
+    const double a = T.l(f, 0), b = T.l(f, 1), c = T.l(f, 2);
+    ASSERT_TRUE(std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) << "face " << f;
+    EXPECT_GT(a, 0.0);
+    EXPECT_LE(a, b + c + 1e-12);
+    EXPECT_LE(b, a + c + 1e-12);
+    EXPECT_LE(c, a + b + 1e-12);
+  }
+  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
+  const Eigen::VectorXd d = heat_geodesic_distance(m, 0);
+  EXPECT_TRUE(d.allFinite());
+  EXPECT_GT(d.maxCoeff(), 0.9 * M_PI);  // the far pole of the unit sphere
+  EXPECT_LT(d.maxCoeff(), 1.1 * M_PI);
+}
+
 TEST(IntrinsicDelaunay, InvalidOptionsThrow) {
   IntrinsicDelaunayOptions o;
   o.tolerance = -1.0;

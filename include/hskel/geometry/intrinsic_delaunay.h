@@ -5,8 +5,9 @@
 // the surface, until every interior edge is Delaunay (its two opposite angles sum to at most pi). Its cotan
 // Laplacian has no negative weights, so the Poisson, harmonic and heat-geodesic solves give the same functions
 // on a sculpted mesh full of obtuse slivers as on a clean remeshing of it. Measured on the shared poses as given
-// (50-60% of their faces obtuse): heat-method distances 3-5% short of the exact polyhedral geodesics, against
-// under 1.5% on the poses remeshed, which moved every joint placed by distance along a limb.
+// (up to 60% of their faces obtuse): heat-method distances 4-5% short of the exact polyhedral geodesics at the far
+// end, against within 2% on the poses remeshed, which moved every joint placed by distance along a limb; through
+// this triangulation, within 1.6% on horse, Fox, samba and cow (docs/benchmarks.md, seventh session).
 //
 // Extrinsic quantities (mean curvature from L x, normals) stay on the mesh's own triangles: an intrinsic edge is
 // a geodesic across faces, not a segment in space.
@@ -39,8 +40,8 @@ struct IntrinsicDelaunayOptions {
 };
 
 // Flips the mesh's interior manifold edges until all are Delaunay. Boundary and non-manifold edges, and edges
-// whose two faces are not consistently oriented, are never flipped. Degenerate faces (zero area) are kept as
-// they are and never flipped across. Throws InvalidInput for invalid options.
+// whose two faces are not consistently oriented, are never flipped; nor are two faces that share a second edge.
+// Degenerate faces (zero area) are kept as they are and never flipped across. Throws InvalidInput for invalid options.
 IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelaunayOptions& options = {});
 
 // The triangulation's own lengths: the mesh's faces and edge lengths, no flip.
