@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "hskel/core/error.h"
-#include "hskel/geometry/cotan_laplacian.h"
 #include "hskel/geometry/mass_matrix.h"
 
 namespace hskel {

@@ -172,21 +172,4 @@ Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int
   return L;
 }
 
-double non_delaunay_fraction(const Mesh& mesh) {
-  const IntrinsicTriangulation T = extrinsic_triangulation(mesh);
-  const Eigen::MatrixX3d c = half_cotangents(T);
-  int interior = 0, bad = 0;
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    const int f = mesh.EF()(e, 0), g = mesh.EF()(e, 1);
-    if (f < 0 || g < 0) continue;
-    ++interior;
-    double sum = 0.0;
-    for (int face : {f, g})
-      for (int k = 0; k < 3; ++k)
-        if (mesh.FE()(face, (k + 1) % 3) == e) sum += c(face, k);
-    if (sum < 0.0) ++bad;
-  }
-  return interior > 0 ? static_cast<double>(bad) / interior : 0.0;
-}
-
 }  // namespace hskel

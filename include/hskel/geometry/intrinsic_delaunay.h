@@ -54,7 +54,4 @@ Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int
 // Half the cotangent of the angle at each corner (#F by 3), from the lengths; 0 for degenerate faces.
 Eigen::MatrixX3d half_cotangents(const IntrinsicTriangulation& T);
 
-// The fraction of interior edges of the mesh's own triangulation that are not Delaunay (for reports).
-double non_delaunay_fraction(const Mesh& mesh);
-
 }  // namespace hskel
