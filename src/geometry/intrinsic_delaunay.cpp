@@ -172,4 +172,17 @@ Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int
   return L;
 }
 
+Eigen::VectorXd face_areas(const IntrinsicTriangulation& T) {
+  Eigen::VectorXd a(T.F.rows());
+  for (int f = 0; f < T.F.rows(); ++f) a[f] = heron_area(T.l(f, 0), T.l(f, 1), T.l(f, 2));
+  return a;
+}
+
+double area_weighted_edge_length(const IntrinsicTriangulation& T) {
+  const Eigen::VectorXd a = face_areas(T);
+  const double total = a.sum();
+  if (!(total > 0.0)) return 0.0;
+  return a.dot(T.l.rowwise().sum()) / (3.0 * total);
+}
+
 }  // namespace hskel

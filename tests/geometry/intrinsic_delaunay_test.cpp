@@ -81,15 +81,6 @@ double non_delaunay_fraction(const Mesh& mesh) {
   return interior > 0 ? static_cast<double>(bad) / interior : 0.0;
 }
 
-double total_area(const IntrinsicTriangulation& T) {
-  double a = 0.0;
-  for (int f = 0; f < T.F.rows(); ++f) {
-    const double x = T.l(f, 0), y = T.l(f, 1), z = T.l(f, 2), s = 0.5 * (x + y + z);
-    a += std::sqrt(std::max(0.0, s * (s - x) * (s - y) * (s - z)));
-  }
-  return a;
-}
-
 TEST(IntrinsicDelaunay, FlatMeshBecomesThePlanarDelaunayTriangulation) {
   const Mesh m = sheared_grid(10, 1.5);
   EXPECT_GT(non_delaunay_fraction(m), 0.3);
@@ -102,7 +93,7 @@ TEST(IntrinsicDelaunay, FlatMeshBecomesThePlanarDelaunayTriangulation) {
     for (int k = 0; k < 3; ++k)
       worst = std::max(worst, std::abs(T.l(f, k) - (m.V().row(T.F(f, (k + 1) % 3)) - m.V().row(T.F(f, k))).norm()));
   EXPECT_LT(worst, 1e-12);
-  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-12);
+  EXPECT_NEAR(face_areas(T).sum(), face_areas(m).sum(), 1e-12);
   // Linear precision: L annihilates constants, and the coordinates at interior vertices.
   const Eigen::SparseMatrix<double> L = cotan_laplacian(T, m.num_vertices());
   EXPECT_LT((L * Eigen::VectorXd::Ones(m.num_vertices())).cwiseAbs().maxCoeff(), 1e-9);
@@ -155,11 +146,27 @@ TEST(IntrinsicDelaunay, IrregularSphereStaysAValidTriangulation) {
     EXPECT_LE(b, a + c + 1e-12);
     EXPECT_LE(c, a + b + 1e-12);
   }
-  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
+  EXPECT_NEAR(face_areas(T).sum(), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
   const Eigen::VectorXd d = heat_geodesic_distance(m, 0);
   EXPECT_TRUE(d.allFinite());
   EXPECT_GT(d.maxCoeff(), 0.9 * M_PI);  // the far pole of the unit sphere
   EXPECT_LT(d.maxCoeff(), 1.1 * M_PI);
+}
+
+// Two equilateral triangles, sides 1 and 2: areas sqrt(3)/4 and sqrt(3), so the area-weighted mean edge is
+// (1/4 x 1 + 1 x 2) / (5/4) = 1.8 where the mean edge is 1.5.
+TEST(IntrinsicDelaunay, AreaWeightedEdgeLengthWeighsEachFaceByItsArea) {
+  Eigen::MatrixX3d V(6, 3);
+  V << 0, 0, 0, 1, 0, 0, 0.5, std::sqrt(3.0) / 2, 0, 5, 0, 0, 7, 0, 0, 6, std::sqrt(3.0), 0;
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 3, 4, 5;
+  const Mesh m(V, F);
+  const IntrinsicTriangulation T = extrinsic_triangulation(m);
+  EXPECT_NEAR(face_areas(T)[0], std::sqrt(3.0) / 4, 1e-12);
+  EXPECT_NEAR(face_areas(T)[1], std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(m.mean_edge_length(), 1.5, 1e-12);
+  EXPECT_NEAR(area_weighted_edge_length(T), 1.8, 1e-12);
+  EXPECT_EQ(area_weighted_edge_length(IntrinsicTriangulation{}), 0.0);
 }
 
 TEST(IntrinsicDelaunay, InvalidOptionsThrow) {
@@ -189,7 +196,7 @@ TEST(HeatGeodesic, ObtuseSphereIsAccurateThroughTheIntrinsicDelaunayTriangulatio
   // A flip re-triangulates a flat quad: the area is kept exactly, curved surface or not.
   const IntrinsicTriangulation T = intrinsic_delaunay(m);
   EXPECT_GT(T.flips, 1000);
-  EXPECT_NEAR(total_area(T), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
+  EXPECT_NEAR(face_areas(T).sum(), face_areas(m).sum(), 1e-9 * face_areas(m).sum());
   const Eigen::VectorXd area = vertex_areas(m);
   const IntrinsicTriangulation own = extrinsic_triangulation(m);
   const HeatGeodesicSolver plain(m, own, cotan_laplacian(m), area);

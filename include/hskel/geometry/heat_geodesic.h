@@ -1,6 +1,7 @@
 // Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013), used by SPEC stage 2 (clustering
 // extremities, symmetric boundary values) and by source-point mapping.
-//   1. u = (M + t L)^-1 delta_s      heat diffused for a short time t = (t_factor * mean edge length)^2
+//   1. u = (M + t L)^-1 delta_s      heat diffused for a short time t = (t_factor * h)^2, h the triangulation's
+//                                    area-weighted mean edge length
 //   2. X = -grad u / |grad u|        per face
 //   3. L phi = -div X                the distance up to a constant, shifted so that phi(s) = 0.
 // Both systems are factored once in HeatGeodesicSolver; each query is two back-substitutions.
@@ -23,7 +24,13 @@
 namespace hskel {
 
 struct HeatGeodesicOptions {
-  // Diffusion time t = (t_factor * mean edge length)^2; 1 is the value recommended by Crane et al.
+  // Diffusion time t = (t_factor * h)^2; 1 is the value recommended by Crane et al. for h the mean spacing.
+  // h is the area-weighted mean edge length of the triangulation (area_weighted_edge_length), the same as the
+  // mean edge length on a uniform mesh. The count-weighted mean is set by the small faces crowded into a sculpted
+  // mesh's details and made t too short for the rest of it: heat distances on lion and cat as given were 3-4%
+  // shorter than on their remeshings at the far end, 1-2% longer after; the limb sections of a lion's leg at the
+  // same distance from its paw were up to 0.019 of the diagonal apart on the two, 0.006 after (docs/benchmarks.md,
+  // eighth session).
   double t_factor = 1.0;
   // Factor L for the Poisson step here. Off when the caller solves it with its own factorisation of L
   // (distance_with), which saves one factorisation per mesh.

@@ -54,4 +54,14 @@ Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int
 // Half the cotangent of the angle at each corner (#F by 3), from the lengths; 0 for degenerate faces.
 Eigen::MatrixX3d half_cotangents(const IntrinsicTriangulation& T);
 
+// Area of each face (#F), from the lengths (Heron); 0 for degenerate faces.
+Eigen::VectorXd face_areas(const IntrinsicTriangulation& T);
+
+// Mean edge length weighted by area: sum over faces of area x mean side / total area (0 when every face is
+// degenerate). On a uniform mesh it is the mean edge length; on a mesh with small faces crowded into its details
+// (a sculpted face and paws) it is the spacing over most of the surface, where the count-weighted mean is not
+// (measured on the shared poses as given: 1.5-2x the mean edge on horse, cat, lion, wolf and cow; 1.02x on their
+// remeshings).
+double area_weighted_edge_length(const IntrinsicTriangulation& T);
+
 }  // namespace hskel
