@@ -220,6 +220,10 @@ int main(int argc, char** argv) {
                     "Limbs by the isocurves of f (the paper) instead of sections by distance from their tip");
   extract->add_option("--limb-section-step", x_opts.limb_section_step, "Spacing of limb sections / sqrt(area)")
       ->capture_default_str();
+  extract->add_option("--limb-saddle-offset", x_opts.limb_saddle_offset,
+                      "Limb sections start at the loop of f this many level spacings past the split saddle; 0: at "
+                      "the first isocurve of f")
+      ->capture_default_str();
   extract->add_option("--limb-growth", x_opts.limb_growth,
                       "Limb sections go past the split saddle while their radius grows by less than this")
       ->capture_default_str();

@@ -13,6 +13,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/core/parallel_for.h"
+#include "hskel/reeb/level_sets.h"
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
@@ -172,6 +173,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
   if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
     return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
+  if (!(limb_saddle_offset >= 0.0 && limb_saddle_offset <= 20.0))
+    return fail("limb_saddle_offset must be in [0, 20] level spacings");
   if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
   if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
   if (!(joint_kink_reach >= 0.0)) return fail("joint_kink_reach must be >= 0");
@@ -403,8 +406,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
   }
 
-  // 5b. Leaf branches: limb sections (limb_sections.h) replace the isocurves of f, from the farthest point of
-  // the branch's first isocurve from the tip (the split saddle, where the limb meets the body) to the tip's cap
+  // 5b. Leaf branches: limb sections (limb_sections.h) replace the isocurves of f, from the farthest point from
+  // the tip of the limb's loop of f just past its split saddle (where the limb meets the body) to the tip's cap
   // (the first section pi/2 local radii from the tip: a hemispherical cap's rim, around the centre of the
   // tip's sphere, where a bone ends), at the same distances in every pose. The root joint goes to the centre of
   // the source's cap likewise.
@@ -419,12 +422,26 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (int b : limbs) sections[b].resize(N);
     // A limb whose branch of f is too short to hold an isocurve common to every pose (a short arm splitting off
     // near its hand) borrows its split saddle's distance from a mirror twin: twins' sections share distances.
+    // The distance is the largest from the tip on the limb's loop of f limb_saddle_offset level spacings past the
+    // split saddle's value (ExtractOptions::limb_saddle_offset), or on its first corresponding isocurve.
     auto saddle_distance = [&](int k, int b) {
       int from = corr[b].empty() ? -1 : b;
       for (int c = 0; c < NB && from < 0; ++c)
         if (c != b && sym_class[b] >= 0 && sym_class[c] == sym_class[b] && !corr[c].empty()) from = c;
       if (from < 0) return std::numeric_limits<double>::quiet_NaN();
-      return field_on_curve(*poses[k], extremity_distance(k, keep[from][0]), *corr[from][0].curve[k]).max;
+      const Eigen::VectorXd& d = extremity_distance(k, keep[from][0]);
+      const Isocurve& first = *corr[from][0].curve[k];
+      if (options.limb_saddle_offset > 0.0) {
+        const ReebGraph& g = res.reeb[k];
+        const double value = g.nodes[trees[k].branches[from].nodes.front()].value +
+                             options.limb_saddle_offset * (g.max_value - g.min_value) / options.reeb.num_levels;
+        const std::vector<Isocurve> loops = level_set(*poses[k], res.f[k], value);
+        const Isocurve* loop = nullptr;  // the limb's: nearest its first isocurve
+        for (const Isocurve& c : loops)
+          if (!loop || (c.center - first.center).squaredNorm() < (loop->center - first.center).squaredNorm()) loop = &c;
+        if (loop) return field_on_curve(*poses[k], d, *loop).max;
+      }
+      return field_on_curve(*poses[k], d, first).max;
     };
     // The split saddle's distance from the tip is intrinsic, so the same in every pose up to noise; the median
     // over the poses, because one pose's first isocurve of f can sit far nearer the tip (measured: a remeshed

@@ -194,6 +194,44 @@ TEST(ExtractSkeleton, NoSpuriousJointOnStraightLimbSegments) {
   }
 }
 
+// The same figure meshed on a finer grid (the same poses, other triangulations): each limb's sections start at
+// the same place on both, and the joints agree. A limb's sections start at the farthest point from its tip of
+// its loop of f just past the split saddle (ExtractOptions::limb_saddle_offset). Measured: the first sections'
+// centres within 0.0027 of the diagonal, joints (CD-J2J, mean over the poses) 0.0027 apart. From the limb's first
+// isocurve of f common to every pose instead (limb_saddle_offset = 0), whose level moves with the triangulation:
+// 0.026 and 0.0047.
+TEST(ExtractSkeleton, LimbSectionsStartAtTheSamePlaceOnAFinerMeshing) {
+  const ExtractionRun& coarse = default_run();
+  const SyntheticFigure& fine = make_figure(0.022, 5, 3);
+  ASSERT_GT(fine.poses[0].mesh.num_faces(), 1.5 * coarse.fig.poses[0].mesh.num_faces());
+  std::vector<const Mesh*> poses;
+  for (const auto& p : fine.poses) poses.push_back(&p.mesh);
+  const ExtractResult r = extract_skeleton(poses, fine.poses[0].source_vertex);
+  const ExtractResult& c = coarse.result;
+  const double diag = coarse.fig.poses[0].mesh.bbox_diagonal();
+  int limbs = 0;
+  for (size_t b = 0; b < c.branches.size(); ++b) {
+    if (c.branches[b].size() != 1 || c.branch_parent[b] < 0) continue;
+    size_t q = 0;
+    while (q < r.branches.size() && r.branches[q] != c.branches[b]) ++q;
+    ASSERT_LT(q, r.branches.size()) << "limb " << b << " missing on the finer meshing";
+    ASSERT_FALSE(c.branch_profile[b].empty());
+    ASSERT_FALSE(r.branch_profile[q].empty());
+    ++limbs;
+    const double apart = (c.branch_profile[b].front().center - r.branch_profile[q].front().center).norm() / diag;
+    std::printf("limb %zu: first sections %.4f of the diagonal apart\n", b, apart);
+    EXPECT_LT(apart, 0.008) << "limb " << b;
+  }
+  EXPECT_EQ(limbs, 4);
+  ASSERT_EQ(r.positions.size(), c.positions.size());
+  double cd = 0.0;
+  for (size_t k = 0; k < c.positions.size(); ++k)
+    cd += chamfer_joint_to_joint(c.positions[k], r.positions[k]) / diag / c.positions.size();
+  std::printf("coarse and fine meshing: %zu and %zu joints, CD-J2J %.4f of the diagonal\n", c.joints.size(),
+              r.joints.size(), cd);
+  EXPECT_LT(cd, 0.004);
+}
+
 TEST(ExtractSkeleton, TimingsReported) {
   const ExtractTimings& t = default_run().result.timings;
   EXPECT_GT(t.harmonic, 0.0);
@@ -226,6 +264,12 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   ExtractOptions o;
   o.reference = 5;
   EXPECT_THROW(extract_skeleton(two, 0, o), InvalidInput);
+  ExtractOptions offset;
+  offset.limb_saddle_offset = -1.0;
+  std::string why;
+  EXPECT_FALSE(offset.is_valid(&why));
+  EXPECT_NE(why.find("limb_saddle_offset"), std::string::npos);
+  EXPECT_THROW(extract_skeleton(two, 0, offset), InvalidInput);
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and

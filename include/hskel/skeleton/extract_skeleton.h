@@ -43,8 +43,15 @@ struct ExtractOptions {
   // part of a limb next to the body); false: the paper's isocurves everywhere.
   bool limb_sections = true;
   double limb_section_step = 0.004;
-  // A limb's sections reach the farthest point from its tip of its first isocurve of f (the split saddle), and
-  // go on towards the body while their radius stays within (1 + limb_growth) of the radius there.
+  // A limb's sections reach the farthest point from its tip of its loop of f limb_saddle_offset uniform level
+  // spacings ((max f - min f) / levels) past the value of its split saddle (the median over the poses), and go on
+  // towards the body while their radius stays within (1 + limb_growth) of the radius there. 0: the limb's first
+  // isocurve of f common to every pose instead, as before: that level moved by up to a spacing with the
+  // triangulation, and the loops of f next to a saddle move fast with the value (a lion's front leg: the
+  // farthest point 72 and 57 section steps from the paw on the poses as given and remeshed). Measured over
+  // remeshing seeds 1-3 (docs/benchmarks.md, eighth session), 0 -> 1.5: mean triangulation invariance of the ten
+  // real sets 0.0117 -> 0.0110, synthetic figure 0.0021 -> 0.0013.
+  double limb_saddle_offset = 1.5;
   double limb_growth = 0.25;
   // Joint detection along each branch, parameterised by arc length s (the path of isocurve centres on the
   // reference) in units of sqrt(area), so that it depends neither on how f spreads its levels nor on the
