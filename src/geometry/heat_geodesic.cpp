@@ -20,7 +20,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
       (triangulation.F.size() > 0 && (triangulation.F.minCoeff() < 0 || triangulation.F.maxCoeff() >= mesh.num_vertices())))
     throw InvalidInput("HeatGeodesicSolver: the triangulation does not match the mesh's vertices");
   if (!(options.t_factor > 0.0)) throw InvalidInput("HeatGeodesicOptions: t_factor must be positive");
-  // The spacing over most of the surface (see HeatGeodesicOptions::t_factor); the mean edge if every face is flat.
+  // The spacing over most of the surface (see HeatGeodesicOptions::t_factor); the mean edge if every face is degenerate.
   double spacing = area_weighted_edge_length(triangulation);
   if (!(spacing > 0.0)) spacing = mesh.mean_edge_length();
   const double h = options.t_factor * spacing;
