@@ -61,9 +61,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
   cot_ = half_cotangents(triangulation);
   layout_.resize(F_.rows(), 3);
   for (int f = 0; f < F_.rows(); ++f) {
-    const double l0 = triangulation.l(f, 0), l1 = triangulation.l(f, 1), l2 = triangulation.l(f, 2);
-    const double x2 = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
-    layout_.row(f) << l0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2));
+    const double l0 = triangulation.l(f, 0);
+    const Eigen::Vector2d c2 = third_corner(l0, triangulation.l(f, 2), triangulation.l(f, 1));
+    layout_.row(f) << l0, c2.x(), c2.y();
   }
 }
 

@@ -115,11 +115,8 @@ IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelau
     bool shared = false;
     for (const Side& o : {out_qr, out_rp, out_ps, out_sq}) shared = shared || o.f == f || o.f == g;
     if (shared) continue;
-    const double rx = (pq * pq + rp * rp - qr * qr) / (2.0 * pq);
-    const double ry = std::sqrt(std::max(0.0, rp * rp - rx * rx));
-    const double sx = (pq * pq + ps * ps - sq * sq) / (2.0 * pq);
-    const double sy = -std::sqrt(std::max(0.0, ps * ps - sx * sx));
-    const double rs = std::hypot(rx - sx, ry - sy);
+    const Eigen::Vector2d rr = third_corner(pq, rp, qr), ss = third_corner(pq, ps, sq);  // s mirrored below
+    const double rs = std::hypot(rr.x() - ss.x(), rr.y() + ss.y());
     // New faces: f = (p, s, r) and g = (s, q, r), counter-clockwise like the quad (p, s, q, r).
     T.F.row(f) << p, s, r;
     T.l.row(f) << ps, rs, rp;
@@ -143,6 +140,12 @@ IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelau
     push(g, 1);
   }
   return T;
+}
+
+Eigen::Vector2d third_corner(double base, double from_first, double from_second) {
+  if (!(base > 0.0)) return Eigen::Vector2d::Zero();
+  const double x = (base * base + from_first * from_first - from_second * from_second) / (2.0 * base);
+  return {x, std::sqrt(std::max(0.0, from_first * from_first - x * x))};
 }
 
 Eigen::MatrixX3d half_cotangents(const IntrinsicTriangulation& T) {

@@ -169,6 +169,15 @@ TEST(IntrinsicDelaunay, AreaWeightedEdgeLengthWeighsEachFaceByItsArea) {
   EXPECT_EQ(area_weighted_edge_length(IntrinsicTriangulation{}), 0.0);
 }
 
+// A 3-4-5 right triangle with its hypotenuse along x: the right angle's corner at (1.8, 2.4).
+TEST(IntrinsicDelaunay, ThirdCornerLaysATriangleOutFromItsLengths) {
+  const Eigen::Vector2d c = third_corner(5.0, 3.0, 4.0);
+  EXPECT_NEAR(c.x(), 1.8, 1e-12);
+  EXPECT_NEAR(c.y(), 2.4, 1e-12);
+  EXPECT_NEAR(third_corner(2.0, 1.0, 1.0).y(), 0.0, 1e-12);  // on the base: degenerate
+  EXPECT_EQ(third_corner(0.0, 1.0, 1.0), Eigen::Vector2d::Zero());
+}
+
 TEST(IntrinsicDelaunay, InvalidOptionsThrow) {
   IntrinsicDelaunayOptions o;
   o.tolerance = -1.0;

@@ -54,6 +54,10 @@ Eigen::SparseMatrix<double> cotan_laplacian(const IntrinsicTriangulation& T, int
 // Half the cotangent of the angle at each corner (#F by 3), from the lengths; 0 for degenerate faces.
 Eigen::MatrixX3d half_cotangents(const IntrinsicTriangulation& T);
 
+// A triangle laid out in the plane from its side lengths: its first corner at the origin, its second at (base, 0);
+// the third corner, from_first and from_second away from them, at y >= 0 ((0, 0) when base is 0).
+Eigen::Vector2d third_corner(double base, double from_first, double from_second);
+
 // Area of each face (#F), from the lengths (Heron); 0 for degenerate faces.
 Eigen::VectorXd face_areas(const IntrinsicTriangulation& T);
 
