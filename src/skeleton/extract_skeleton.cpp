@@ -207,9 +207,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   std::vector<PoseGeometry> geo(N);
   std::vector<bool> shares_connectivity(N, false);
   for (int k = 0; k < N; ++k) shares_connectivity[k] = k != R && same_connectivity(ref_mesh, *poses[k]);
-  parallel_for(N, options.threads, [&](int k) {
-    geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic, !shares_connectivity[k]);
-  });
+  parallel_for(N, options.threads, [&](int k) { geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic); });
   reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
 
@@ -271,14 +269,19 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // used below to tell mirror twins.
   const ReferenceExtremities ref_ext = reference_extremities(geo[R], source_vertex, res.constraints,
                                                              options.map_source.quantiles, options.mirror_tolerance);
-  // The matching's distance fields are kept for the limb sections (stage 5b); poses sharing the reference's
-  // connectivity use the reference's (vertex i is the same point).
+  // The matching's distance fields are kept for the limb sections (stage 5b). A pose sharing the reference's
+  // connectivity takes its source and extremities by index (vertex i is the same point) but its distances from
+  // its own surface, as a pose of its own triangulation does: the fast path must give the general path's answer.
+  // (The reference's distances on every pose cut each limb at the same material rings, while the general path
+  // cuts it at the same distances; over remeshing seeds 1-3, that difference alone put the joints from the poses
+  // as given 0.0110 of the diagonal from those from their remeshings, 0.0099 with their own distances: horse
+  // gallop 0.0089 -> 0.0055, crane 0.0079 -> 0.0055, samba 0.0127 -> 0.0090; cow 0.0122 -> 0.0133.)
   std::vector<ExtremityMatch> matched(N);
   auto extremity_distance = [&](int k, int e) -> const Eigen::VectorXd& {
-    return matched[k].distance.empty() ? ref_ext.distance[e] : matched[k].distance[e];
+    return k == R ? ref_ext.distance[e] : matched[k].distance[e];
   };
   auto source_distance = [&](int k) -> const Eigen::VectorXd& {
-    return matched[k].distance.empty() ? ref_ext.from_source : matched[k].from_source;
+    return k == R ? ref_ext.from_source : matched[k].from_source;
   };
   res.f.resize(N);
   std::vector<int> swaps(N, 0), separated(N, 0);
@@ -286,8 +289,14 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
     for (int c : m.vertex_component()) pr.excluded_vertices += c != m.vertex_component()[pr.source_vertex];
-    if (k == R || shares_connectivity[k]) {
+    if (k == R) {
       for (const auto& e : res.constraints) pr.extremity_vertices.push_back(e.vertex);
+    } else if (shares_connectivity[k]) {
+      for (const auto& e : res.constraints) {
+        pr.extremity_vertices.push_back(e.vertex);
+        matched[k].distance.push_back(geo[k].geodesic->distance({e.vertex}));
+      }
+      matched[k].from_source = geo[k].geodesic->distance({pr.source_vertex});
     } else {
       matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
                                      options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);

@@ -9,11 +9,11 @@
 
 namespace hskel {
 
-PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options, bool with_geodesic) {
+PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options) {
   PoseGeometry g;
   g.mesh = &mesh;
   g.ops = mesh_operators(mesh);
-  if (with_geodesic) g.geodesic = std::make_unique<HeatGeodesicSolver>(mesh, g.ops.triangulation, g.ops.L, g.ops.vertex_area, options);
+  g.geodesic = std::make_unique<HeatGeodesicSolver>(mesh, g.ops.triangulation, g.ops.L, g.ops.vertex_area, options);
   g.component = 0;
   for (int i = 0; i < mesh.num_vertices(); ++i)
     if (mesh.vertex_component()[i] == g.component) g.area += g.ops.vertex_area[i];

@@ -12,6 +12,8 @@
 #include "hskel/core/error.h"
 #include "hskel/eval/shared_datasets.h"
 #include "hskel/eval/skeleton_metrics.h"
+#include "hskel/skeleton/map_source.h"
+#include "hskel/skeleton/pose_geometry.h"
 #include "hskel/synth/synthetic_figure.h"
 #include "test_support.h"
 #ifdef HSKEL_HAVE_CGAL
@@ -357,6 +359,48 @@ TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
   EXPECT_EQ(hind_l, hind_r);
   EXPECT_NE(front_l, hind_l);
   EXPECT_GT((P.row(front_l) - P.row(hind_l)).norm(), 0.15 * d.poses[0].bbox_diagonal());
+}
+
+TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
+  // The lion's poses share one triangulation, so their source and extremities are taken by index. The same
+  // poses with their vertices renumbered (the same surfaces and triangles) take the general path, which matches
+  // the extremities on each pose; the sources are given, the same points. The two runs must agree: with the
+  // reference's distance fields reused on the shared poses they were 0.0115 of the diagonal apart (cat 0.0109),
+  // with each pose's own 0.0014. (What is left: the general path finds 9 of the 25 extremities one or two
+  // vertices off the reference's.)
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
+  const int source = choose_source(pose_geometry(d.poses[0])).vertex;
+  std::vector<Mesh> renumbered;
+  std::vector<int> sources;
+  for (size_t k = 0; k < d.poses.size(); ++k) {
+    const Mesh& m = d.poses[k];
+    std::vector<int> perm(m.num_vertices());  // new index of each old vertex: reversed, then rotated by k
+    for (int v = 0; v < m.num_vertices(); ++v)
+      perm[v] = k == 0 ? v : (m.num_vertices() - 1 - v + static_cast<int>(k) * 977) % m.num_vertices();
+    Eigen::MatrixX3d V(m.num_vertices(), 3);
+    Eigen::MatrixX3i F(m.num_faces(), 3);
+    for (int v = 0; v < m.num_vertices(); ++v) V.row(perm[v]) = m.V().row(v);
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int c = 0; c < 3; ++c) F(f, c) = perm[m.F()(f, c)];
+    renumbered.emplace_back(V, F);
+    sources.push_back(perm[source]);
+  }
+  ASSERT_TRUE(same_connectivity(d.poses[0], d.poses[1]));
+  ASSERT_FALSE(same_connectivity(renumbered[0], renumbered[1]));
+  std::vector<const Mesh*> shared, general;
+  for (const Mesh& m : d.poses) shared.push_back(&m);
+  for (const Mesh& m : renumbered) general.push_back(&m);
+  ExtractOptions given_sources;
+  given_sources.pose_sources = sources;
+  const ExtractResult a = extract_skeleton(shared, source), b = extract_skeleton(general, source, given_sources);
+  EXPECT_EQ(a.poses[1].source_method, "identical-connectivity");
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  double apart = 0.0;
+  for (size_t k = 0; k < d.poses.size(); ++k)
+    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
+  EXPECT_LT(apart / d.poses.size(), 0.004);
 }
 
 #ifdef HSKEL_HAVE_CGAL

@@ -10,7 +10,8 @@
 //      by symmetric branches; key nodes (source end, junctions, tips) are joints; angle filter
 //   7. refinement with equal bone lengths (fit_joints.h)                                  timings.optimise
 // Poses with different triangulations are never assumed to correspond vertex by vertex, except through the
-// identical-connectivity fast path, which is checked.
+// identical-connectivity fast path, which is checked: such a pose takes the reference's source and extremities
+// by index, and everything else (distances included) from its own surface, as the general path does.
 #pragma once
 
 #include <Eigen/Core>

@@ -14,14 +14,12 @@ namespace hskel {
 struct PoseGeometry {
   const Mesh* mesh = nullptr;  // not owned; must outlive this object
   MeshOperators ops;
-  std::unique_ptr<HeatGeodesicSolver> geodesic;  // null when built without it
+  std::unique_ptr<HeatGeodesicSolver> geodesic;
   double area = 0.0;           // total area of the main component
   int component = 0;           // the component the analysis runs on (the largest)
 };
 
-// with_geodesic = false skips the heat-geodesic solver (two factorisations) for poses that never need a
-// distance: those sharing the reference's connectivity, whose source and extremities are taken by index.
-PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options = {}, bool with_geodesic = true);
+PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options = {});
 
 // True when a and b have the same vertex count and identical face lists (so vertex i is the same material
 // point in both, the fast path of SPEC stage 1).
