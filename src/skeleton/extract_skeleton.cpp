@@ -14,6 +14,7 @@
 #include "hskel/core/error.h"
 #include "hskel/core/parallel_for.h"
 #include "hskel/reeb/level_sets.h"
+#include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
@@ -877,7 +878,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (bone < 0 || res.joints[bone].parent < 0) continue;
       FitJointsInput::Curve c;
       c.bone = bone;
-      for (int k = 0; k < N; ++k) c.points.push_back(corr[b][t].curve[k]->points);
+      // Evenly spread by arc length: the fit's mean distance of a curve to its bone is then the curve's line
+      // integral (the paper's), not a mean over the crossings, which crowd where the triangles are small.
+      // Measured over remeshing seeds 1-3: triangulation invariance 0.0099 -> 0.0097 of the diagonal, lower
+      // on nine of the ten shared sets and equal on the tenth.
+      for (int k = 0; k < N; ++k)
+        c.points.push_back(resample_isocurve(*corr[b][t].curve[k], options.fit.max_points_per_curve));
       fin.curves.push_back(std::move(c));
     }
   }
