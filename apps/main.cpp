@@ -212,6 +212,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   extract->add_option("--suppression", x_opts.suppression, "Smallest distance between joints of a branch / sqrt(area)")
       ->capture_default_str();
+  extract->add_option("--end-margin", x_opts.end_margin,
+                      "No joint within this many local radii of a branch end (its edge tapered, --end-margin-taper)")
+      ->capture_default_str();
+  extract->add_option("--end-margin-taper", x_opts.end_margin_taper,
+                      "Half-width of the end margin's tapered edge, local radii; 0: a hard edge")
+      ->capture_default_str();
   extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
                       "Descriptor difference below which symmetric limbs share their joints")
       ->capture_default_str();

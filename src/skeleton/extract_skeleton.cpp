@@ -83,6 +83,14 @@ std::vector<int> local_maxima(const std::vector<double>& S, const std::vector<do
   return out;
 }
 
+// Weight of the score at `from_end` local radii from a branch's nearer end (ExtractOptions::end_margin_taper): a
+// smooth step from 0 at margin - taper to 1 at margin + taper; a hard step at margin when taper is 0.
+double end_margin_weight(double from_end, double margin, double taper) {
+  if (!(taper > 0.0)) return from_end >= margin ? 1.0 : 0.0;
+  const double x = std::clamp((from_end - (margin - taper)) / (2.0 * taper), 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
 // Gaussian smoothing of D over arc length (sigma <= 0: unchanged).
 std::vector<double> smooth(const std::vector<double>& D, const std::vector<double>& s, double sigma) {
   if (!(sigma > 0.0)) return D;
@@ -168,6 +176,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(max_extremity_mismatch > 0.0)) return fail("max_extremity_mismatch must be > 0");
   if (curvature_window < 0 || !(smoothing >= 0.0) || !(end_margin >= 0.0) || !(suppression > 0.0))
     return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
+  if (!(end_margin_taper >= 0.0 && end_margin_taper <= end_margin))
+    return fail("end_margin_taper must be in [0, end_margin]");
   if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
@@ -527,6 +537,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   const double unit = std::sqrt(geo[R].area);
   std::vector<std::vector<double>> Dsm(NB), Asm(NB), arc(NB), score(NB);
   std::vector<std::vector<bool>> allowed(NB);
+  std::vector<std::vector<double>> margin(NB);  // the end margins' weight of the score, in [0, 1]
   double Dmax = 0.0;
   for (int b = 0; b < NB; ++b) {
     const int T = static_cast<int>(corr[b].size());
@@ -562,16 +573,19 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     Dsm[b] = smooth(D, arc[b], options.smoothing);
     Asm[b] = smooth(A, arc[b], options.smoothing);
     for (double d : Dsm[b]) Dmax = std::max(Dmax, d);
-    // Margins in local radii from each end.
+    // Margins in local radii from each end, their edge tapered.
     allowed[b].assign(T, false);
-    for (int t = 0; t < T; ++t)
-      allowed[b][t] = arc[b][t] >= options.end_margin * radius[t] &&
-                      arc[b][T - 1] - arc[b][t] >= options.end_margin * radius[t];
+    margin[b].assign(T, 0.0);
+    for (int t = 0; t < T; ++t) {
+      const double from_end = std::min(arc[b][t], arc[b][T - 1] - arc[b][t]) / std::max(radius[t], 1e-300);
+      margin[b][t] = end_margin_weight(from_end, options.end_margin, options.end_margin_taper);
+      allowed[b][t] = margin[b][t] > 0.0;
+    }
   }
   for (int b = 0; b < NB; ++b) {
     score[b].resize(corr[b].size());
     for (size_t t = 0; t < corr[b].size(); ++t)
-      score[b][t] = (Dmax > 0.0 ? Dsm[b][t] / Dmax : 0.0) + Asm[b][t] / options.articulation_scale_degrees;
+      score[b][t] = margin[b][t] * ((Dmax > 0.0 ? Dsm[b][t] / Dmax : 0.0) + Asm[b][t] / options.articulation_scale_degrees);
   }
   res.branch_profile.resize(NB);
   for (int b = 0; b < NB; ++b)

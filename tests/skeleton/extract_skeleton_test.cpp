@@ -272,6 +272,12 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   EXPECT_FALSE(offset.is_valid(&why));
   EXPECT_NE(why.find("limb_saddle_offset"), std::string::npos);
   EXPECT_THROW(extract_skeleton(two, 0, offset), InvalidInput);
+  for (double taper : {-0.1, 2.0}) {  // in [0, end_margin = 1.5]
+    ExtractOptions t;
+    t.end_margin_taper = taper;
+    EXPECT_FALSE(t.is_valid(&why)) << taper;
+    EXPECT_NE(why.find("end_margin_taper"), std::string::npos);
+  }
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -438,6 +444,41 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
           << "extremity " << e << " in pose " << picked[i] << " is another limb's (left and right swapped?)";
     }
   }
+}
+
+TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
+  // The cat's spine is a short, thick branch: the end margins leave a narrow window, and the peak of its D fell
+  // inside it as given and just outside it on remeshed poses, so one run had a spine joint and the other not. The
+  // margins' edges are tapered now (ExtractOptions::end_margin_taper). Measured on these remeshings: 23 joints as
+  // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, now.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
+  std::vector<Mesh> remeshed;
+  for (size_t k = 0; k < d.poses.size(); ++k) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * d.poses[k].num_faces())) *
+                           (1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
+    remeshed.push_back(isotropic_remesh(d.poses[k], o));
+  }
+  std::vector<const Mesh*> given, poses;
+  for (const Mesh& m : d.poses) given.push_back(&m);
+  for (const Mesh& m : remeshed) poses.push_back(&m);
+  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  auto run = [&](double taper) {
+    ExtractOptions o;
+    o.end_margin_taper = taper;
+    const ExtractResult a = extract_skeleton(given, d.source_vertex, o), b = extract_skeleton(poses, source, o);
+    double apart = 0.0;
+    for (size_t k = 0; k < d.poses.size(); ++k)
+      apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
+    std::printf("cat, end margin taper %.2f: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", taper,
+                a.joints.size(), b.joints.size(), apart / d.poses.size());
+    return std::make_pair(a.joints.size() == b.joints.size(), apart / d.poses.size());
+  };
+  const auto [same_count, apart] = run(ExtractOptions{}.end_margin_taper);
+  EXPECT_TRUE(same_count);
+  EXPECT_LT(apart, 0.0125);
 }
 
 TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {

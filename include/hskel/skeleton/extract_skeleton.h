@@ -64,9 +64,16 @@ struct ExtractOptions {
   // A ~ 0 whatever their pose; D alone is weak on lean limbs whose skin barely creases at a joint.
   // Maxima of the smoothed S above joint_threshold, at least `suppression` apart, are joints; isocurves
   // within end_margin local radii (radius = length / 2 pi) of a branch end are ignored, since the caps and
-  // junctions change shape from pose to pose whatever the articulation.
+  // junctions change shape from pose to pose whatever the articulation. The margin's edge is tapered: S is
+  // multiplied by a smooth step from 0 at end_margin - end_margin_taper radii from the nearer end to 1 at
+  // end_margin + end_margin_taper (0: a hard edge). On a short, thick branch the margins leave a narrow window,
+  // and with a hard edge a peak of S next to it was a joint or not depending on which side a triangulation put it
+  // (the cat's spine). Measured over remeshing seeds 1-3: mean triangulation invariance of the ten shared sets
+  // 0.0097 -> 0.0092 (cat 0.0137 -> 0.0104, no set worse); CD-J2J against truth unchanged but for the remeshed
+  // cheburashka's, 0.0590 -> 0.0594. A taper of 0.5 gave 0.0093.
   double smoothing = 0.012;
   double end_margin = 1.5;
+  double end_margin_taper = 0.75;
   double suppression = 0.08;
   double joint_threshold = 0.3;
   double articulation_window = 2.0;
