@@ -536,8 +536,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // 6. D(i) per branch, shared by symmetric branches, local maxima -> joints.
   const double unit = std::sqrt(geo[R].area);
   std::vector<std::vector<double>> Dsm(NB), Asm(NB), arc(NB), score(NB);
-  std::vector<std::vector<bool>> allowed(NB);
-  std::vector<std::vector<double>> margin(NB);  // the end margins' weight of the score, in [0, 1]
+  std::vector<std::vector<double>> margin(NB);  // the end margins' weight of the score, in [0, 1]; 0: no joint
   double Dmax = 0.0;
   for (int b = 0; b < NB; ++b) {
     const int T = static_cast<int>(corr[b].size());
@@ -574,12 +573,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     Asm[b] = smooth(A, arc[b], options.smoothing);
     for (double d : Dsm[b]) Dmax = std::max(Dmax, d);
     // Margins in local radii from each end, their edge tapered.
-    allowed[b].assign(T, false);
     margin[b].assign(T, 0.0);
     for (int t = 0; t < T; ++t) {
       const double from_end = std::min(arc[b][t], arc[b][T - 1] - arc[b][t]) / std::max(radius[t], 1e-300);
       margin[b][t] = end_margin_weight(from_end, options.end_margin, options.end_margin_taper);
-      allowed[b][t] = margin[b][t] > 0.0;
     }
   }
   for (int b = 0; b < NB; ++b) {
@@ -614,7 +611,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         combined[u] = std::max(combined[u], score[m][t]);
         if (m == members[0]) arc_of[u] = arc[m][t];
         ++count[u];
-        ok[u] += allowed[m][t];
+        ok[u] += margin[m][t] > 0.0;
       }
     std::vector<int> us;
     std::vector<double> seq, sv;
