@@ -410,6 +410,18 @@ TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
 }
 
 #ifdef HSKEL_HAVE_CGAL
+// Every pose remeshed on its own, about as finely as given, edge lengths 0.9-1.1 times the base by pose.
+std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
+  std::vector<Mesh> out;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = 1.08 * std::sqrt(4.0 * poses[k].area() / (std::sqrt(3.0) * poses[k].num_faces())) *
+                           (1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
+    out.push_back(isotropic_remesh(poses[k], o));
+  }
+  return out;
+}
+
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
   // triangulation. The hind hooves share their distance to the nose with the tail (one symmetry group of three),
@@ -454,13 +466,7 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
-  std::vector<Mesh> remeshed;
-  for (size_t k = 0; k < d.poses.size(); ++k) {
-    IsotropicRemeshOptions o;
-    o.target_edge_length = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * d.poses[k].num_faces())) *
-                           (1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
-    remeshed.push_back(isotropic_remesh(d.poses[k], o));
-  }
+  const std::vector<Mesh> remeshed = remesh_each(d.poses);
   std::vector<const Mesh*> given, poses;
   for (const Mesh& m : d.poses) given.push_back(&m);
   for (const Mesh& m : remeshed) poses.push_back(&m);
@@ -522,6 +528,31 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
         << "extremity " << e << " of pose 2 is on another limb";
   }
 }
+TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
+  // The cow's udder is a small bump whose Poisson maximum has a relative persistence of 0.0094-0.0100 on the
+  // reference pose (as given and on two remeshings). The old default threshold, 0.01, sat on it: 10 extremities as
+  // given and 9 on these remeshings, and the joints of the two runs were 0.0178 of the diagonal apart (0.0069 now).
+  // HarmonicFieldOptions::min_persistence is 0.0075 now, between the udder and the cheburashka's bumps (<= 0.0061).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
+  const std::vector<Mesh> remeshed = remesh_each(d.poses);
+  std::vector<const Mesh*> given, poses;
+  for (const Mesh& m : d.poses) given.push_back(&m);
+  for (const Mesh& m : remeshed) poses.push_back(&m);
+  const int gsource = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(gsource).transpose());
+  const ExtractOptions o;
+  const ExtractResult a = extract_skeleton(given, gsource, o), b = extract_skeleton(poses, source, o);
+  double apart = 0.0;
+  for (size_t k = 0; k < d.poses.size(); ++k)
+    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
+  std::printf("cow: %zu / %zu extremities, %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
+              a.constraints.size(), b.constraints.size(), a.joints.size(), b.joints.size(), apart / d.poses.size());
+  EXPECT_EQ(a.constraints.size(), b.constraints.size());
+  EXPECT_LT(apart / d.poses.size(), 0.01);
+}
+
 #endif
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {

@@ -37,7 +37,10 @@ namespace hskel {
 
 struct HarmonicFieldOptions {
   // Relative persistence a maximum of p needs to count as an extremity (fraction of the range of p).
-  double min_persistence = 0.01;
+  // Measured on the reference pose of the ten shared sets, as given and remeshed twice: the cheburashka's bumps
+  // reach 0.0061, the cow's udder 0.0094-0.0100, everything else is above 0.0108. The default sits in that gap
+  // (0.01 sat on the udder, which then was an extremity on one triangulation and not on another).
+  double min_persistence = 0.0075;
   // Maxima closer than this (geodesic, as a fraction of sqrt(surface area)) to a higher one are merged.
   double cluster_radius = 0.1;
   // Extremities whose geodesic distance to the source differs by at most this fraction share a value.
