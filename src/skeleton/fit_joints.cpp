@@ -104,6 +104,7 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
     for (int s : L.path[joint]) blocks.push_back(&length[s]);
   };
   // Isocurve terms, at most max_curves_per_bone per bone, evenly spread.
+  std::vector<double> levels(input.curves.size(), 0.0);  // per curve; Ceres keeps pointers into it
   std::vector<int> per_bone(nj, 0), seen(nj, 0);
   for (const auto& c : input.curves)
     if (c.bone >= 0 && c.bone < nj) ++per_bone[c.bone];
@@ -117,16 +118,28 @@ FitJointsResult fit_joints(const FitJointsInput& input, const FitJointsOptions& 
       throw InvalidInput("fit_joints: a curve refers to bone " + std::to_string(c.bone) + ", which does not exist");
     if (static_cast<int>(c.points.size()) != np) throw InvalidInput("fit_joints: a curve lacks points for some pose");
     const int path_len = static_cast<int>(L.path[c.bone].size());
-    const Eigen::MatrixX3d p0 = subsample(c.points[0], options.max_points_per_curve);
-    if (p0.rows() == 0) continue;
-    for (int k = 1; k < np; ++k) {
+    std::vector<Eigen::MatrixX3d> pts;
+    std::vector<int> in_pose;
+    for (int k = 0; k < np; ++k) {
       Eigen::MatrixX3d pk = subsample(c.points[k], options.max_points_per_curve);
-      if (pk.rows() == 0) continue;
+      if (pk.rows() > 0) pts.push_back(std::move(pk)), in_pose.push_back(k);
+    }
+    if (pts.size() < 2) continue;  // a change needs two poses
+    // The curve's level starts at its mean distance to the initial bone.
+    double& level = levels[&c - input.curves.data()];
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const int k = in_pose[i];
+      Eigen::Vector3d ga, gb;
+      level += detail::mean_distance(input.initial[k].row(L.parent[c.bone]).transpose(),
+                                     input.initial[k].row(c.bone).transpose(), pts[i], &ga, &gb) /
+               static_cast<double>(pts.size());
+    }
+    for (size_t i = 0; i < pts.size(); ++i) {
       std::vector<double*> blocks;
-      add_pose_blocks(0, c.bone, blocks);
-      add_pose_blocks(k, c.bone, blocks);
+      add_pose_blocks(in_pose[i], c.bone, blocks);
       add_length_blocks(c.bone, blocks);
-      problem.AddResidualBlock(new detail::CurveDistanceChange(path_len, p0, std::move(pk)), nullptr, blocks);
+      blocks.push_back(&level);
+      problem.AddResidualBlock(new detail::CurveDistanceToLevel(path_len, std::move(pts[i])), nullptr, blocks);
     }
   }
   // Prior terms.

@@ -65,41 +65,38 @@ inline void zero_jacobians(double** jac, const std::vector<int32_t>& sizes, int 
     if (jac[b]) std::fill(jac[b], jac[b] + residuals * sizes[b], 0.0);
 }
 
-// Residual: (mean distance of the curve to its bone in pose k) - (the same in pose 0). With P bones on the
-// path from the root to the bone's child joint, the blocks are
-//   [root_0, dir_0 x P, root_k, dir_k x P, length x P]   (lengths are shared by the poses).
-// Analytic Jacobian: the residual depends on the parameters only through the bone's two end joints in the two
-// poses. Measured on 16 remeshed horse poses (23 joints): Ceres' dynamic autodiff over the 3 (2P + 2) + P
-// parameters took 2.90 s of optimisation, this 1.22 s, for the same 62 iterations and joints equal to 1e-10.
-class CurveDistanceChange : public ceres::CostFunction {
+// Residual: (mean distance of the curve to its bone in pose k) - level, where the level is a parameter of the
+// curve shared by every pose (at the optimum, the mean over the poses of that distance). With P bones on the path
+// from the root to the bone's child joint, the blocks are [root_k, dir_k x P, length x P, level].
+// Analytic Jacobian: the residual depends on the pose only through the bone's two end joints. Measured on 16
+// remeshed horse poses (23 joints), for the earlier two-pose form of this term: Ceres' dynamic autodiff took 2.90 s
+// of optimisation, the analytic Jacobian 1.22 s, for the same 62 iterations and joints equal to 1e-10.
+class CurveDistanceToLevel : public ceres::CostFunction {
  public:
-  CurveDistanceChange(int path_len, Eigen::MatrixX3d p0, Eigen::MatrixX3d pk)
-      : P_(path_len), p0_(std::move(p0)), pk_(std::move(pk)) {
+  CurveDistanceToLevel(int path_len, Eigen::MatrixX3d pk) : P_(path_len), pk_(std::move(pk)) {
     set_num_residuals(1);
-    for (int i = 0; i < 2 * (P_ + 1); ++i) mutable_parameter_block_sizes()->push_back(3);
-    for (int i = 0; i < P_; ++i) mutable_parameter_block_sizes()->push_back(1);
+    for (int i = 0; i < P_ + 1; ++i) mutable_parameter_block_sizes()->push_back(3);
+    for (int i = 0; i < P_ + 1; ++i) mutable_parameter_block_sizes()->push_back(1);
   }
 
   bool Evaluate(double const* const* params, double* residual, double** jac) const override {
-    double const* const* lens = params + 2 * P_ + 2;
-    const int r0 = 0, rk = P_ + 1, len_block = 2 * P_ + 2;
-    Eigen::Vector3d ga0, gb0, gak, gbk;
-    const double d0 = mean_distance(forward(params, r0, P_ - 1, lens), forward(params, r0, P_, lens), p0_, &ga0, &gb0);
-    const double dk = mean_distance(forward(params, rk, P_ - 1, lens), forward(params, rk, P_, lens), pk_, &gak, &gbk);
-    residual[0] = dk - d0;
+    double const* const* lens = params + P_ + 1;
+    const int len_block = P_ + 1, level_block = 2 * P_ + 1;
+    Eigen::Vector3d ga, gb;
+    const double dk = mean_distance(forward(params, 0, P_ - 1, lens), forward(params, 0, P_, lens), pk_, &ga, &gb);
+    residual[0] = dk - params[level_block][0];
     if (!jac) return true;
     zero_jacobians(jac, parameter_block_sizes(), 1);
     // a = J(P - 1 bones), b = J(P bones): the shared prefix gets ga + gb, the last bone gb only.
-    chain_joint(params, jac, rk, P_ - 1, len_block, gak.transpose(), 1);
-    chain_joint(params, jac, rk, P_, len_block, gbk.transpose(), 1);
-    chain_joint(params, jac, r0, P_ - 1, len_block, -ga0.transpose(), 1);
-    chain_joint(params, jac, r0, P_, len_block, -gb0.transpose(), 1);
+    chain_joint(params, jac, 0, P_ - 1, len_block, ga.transpose(), 1);
+    chain_joint(params, jac, 0, P_, len_block, gb.transpose(), 1);
+    if (jac[level_block]) jac[level_block][0] = -1.0;
     return true;
   }
 
  private:
   int P_;
-  Eigen::MatrixX3d p0_, pk_;
+  Eigen::MatrixX3d pk_;
 };
 
 // sqrt(lambda) (J_j^k - Jhat_j^k); blocks [root, dir x P, length x P]. Analytic Jacobian (linear in root, and

@@ -99,15 +99,15 @@ TEST(FitJoints, AnalyticJacobiansMatchNumericDifferences) {
     v.normalize();
     storage.push_back({v.x(), v.y(), v.z()});
   };
-  for (int pose = 0; pose < 2; ++pose) {
-    storage.push_back({u(rng), u(rng), u(rng)});  // root
-    for (int s = 0; s < P; ++s) add_vec3();
-  }
+  storage.push_back({u(rng), u(rng), u(rng)});  // root
+  for (int s = 0; s < P; ++s) add_vec3();
   for (int s = 0; s < P; ++s) storage.push_back({0.5 + 0.3 * std::abs(u(rng))});
+  storage.push_back({0.4});  // the curve's level
   std::vector<double*> params;
   for (auto& b : storage) params.push_back(b.data());
 
-  const detail::CurveDistanceChange curve(P, random_points(10), random_points(10));
+  // CurveDistanceToLevel takes [root, dir x P, length x P, level].
+  const detail::CurveDistanceToLevel curve(P, random_points(10));
   ceres::NumericDiffOptions nd;
   // Small first step: the distance to a segment has kinks where the closest point reaches an end.
   nd.ridders_relative_initial_step_size = 1e-5;
@@ -116,12 +116,10 @@ TEST(FitJoints, AnalyticJacobiansMatchNumericDifferences) {
   ceres::GradientChecker::ProbeResults result;
   EXPECT_TRUE(curve_check.Probe(params.data(), 1e-6, &result)) << result.error_log;
 
-  // StayNearInitial takes [root, dir x P, length x P]: pose 1's root and directions, then the lengths.
-  std::vector<double*> near{params.begin() + P + 1, params.begin() + 2 * P + 2};
-  near.insert(near.end(), params.begin() + 2 * P + 2, params.end());
+  // StayNearInitial takes [root, dir x P, length x P].
   const detail::StayNearInitial prior(P, Eigen::Vector3d(0.3, -0.2, 0.9), 0.7);
   ceres::GradientChecker prior_check(&prior, ambient, nd);
-  EXPECT_TRUE(prior_check.Probe(near.data(), 1e-6, &result)) << result.error_log;
+  EXPECT_TRUE(prior_check.Probe(params.data(), 1e-6, &result)) << result.error_log;
 }
 
 TEST(FitJoints, InvalidTreesThrow) {
