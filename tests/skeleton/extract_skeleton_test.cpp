@@ -462,7 +462,8 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // The cat's spine is a short, thick branch: the end margins leave a narrow window, and the peak of its D fell
   // inside it as given and just outside it on remeshed poses, so one run had a spine joint and the other not. The
   // margins' edges are tapered now (ExtractOptions::end_margin_taper). Measured on these remeshings: 23 joints as
-  // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, now.
+  // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, with the
+  // taper; 0.0102 with the fit held to per-curve levels.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
@@ -531,7 +532,7 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
 TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   // The cow's udder is a small bump whose Poisson maximum has a relative persistence of 0.0094-0.0100 on the
   // reference pose (as given and on two remeshings). The old default threshold, 0.01, sat on it: 10 extremities as
-  // given and 9 on these remeshings, and the joints of the two runs were 0.0178 of the diagonal apart (0.0069 now).
+  // given and 9 on these remeshings, and the joints of the two runs were 0.0178 of the diagonal apart (0.0068 now).
   // HarmonicFieldOptions::min_persistence is 0.0075 now, between the udder and the cheburashka's bumps (<= 0.0061).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
