@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <random>
 
 #include "skeleton/fit_joints_costs.h"
@@ -80,6 +81,29 @@ TEST(FitJoints, ExactInputStaysPut) {
   const Arm arm = make_arm(3, 0.0, 1);
   const FitJointsResult r = fit_joints(arm.input);
   for (size_t k = 0; k < arm.truth.size(); ++k) EXPECT_LT((r.joints[k] - arm.truth[k]).norm(), 1e-6);
+}
+
+// Every pose's skin-to-bone distances are held to a level shared by all poses, not to one pose's: no pose is the
+// hub the others follow, so the answer cannot depend on the order the poses come in. (With the SPEC's form,
+// each pose against pose 0, this reordering moved the joints by up to 0.0077 on this arm of bones 1 and 0.8 long.)
+TEST(FitJoints, TheAnswerDoesNotDependOnThePosesOrder) {
+  const Arm arm = make_arm(4, 0.03, 5);
+  FitJointsOptions o;
+  o.function_tolerance = 1e-14;
+  o.max_iterations = 1000;
+  const std::vector<int> order{2, 3, 0, 1};
+  FitJointsInput shuffled = arm.input;
+  for (size_t i = 0; i < order.size(); ++i) {
+    shuffled.initial[i] = arm.input.initial[order[i]];
+    for (size_t c = 0; c < arm.input.curves.size(); ++c)
+      shuffled.curves[c].points[i] = arm.input.curves[c].points[order[i]];
+  }
+  const FitJointsResult a = fit_joints(arm.input, o), b = fit_joints(shuffled, o);
+  double worst = 0.0;
+  for (size_t i = 0; i < order.size(); ++i)
+    worst = std::max(worst, (b.joints[i] - a.joints[order[i]]).rowwise().norm().maxCoeff());
+  std::printf("joints moved by reordering the poses: %.2e\n", worst);
+  EXPECT_LT(worst, 1e-6);
 }
 
 // The analytic Jacobians of the stage-7 costs against central numeric differences (Ceres' GradientChecker), at
