@@ -367,6 +367,14 @@ TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
   EXPECT_GT((P.row(front_l) - P.row(hind_l)).norm(), 0.15 * d.poses[0].bbox_diagonal());
 }
 
+// Chamfer distance between two runs' joints, over each pose's bounding-box diagonal, mean over the poses.
+double mean_joints_apart(const ExtractResult& a, const ExtractResult& b, const std::vector<Mesh>& poses) {
+  double apart = 0.0;
+  for (size_t k = 0; k < poses.size(); ++k)
+    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / poses[k].bbox_diagonal();
+  return apart / static_cast<double>(poses.size());
+}
+
 TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
   // The lion's poses share one triangulation, so their source and extremities are taken by index. The same
   // poses with their vertices renumbered (the same surfaces and triangles) take the general path, which matches
@@ -403,10 +411,7 @@ TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
   const ExtractResult a = extract_skeleton(shared, source), b = extract_skeleton(general, source, given_sources);
   EXPECT_EQ(a.poses[1].source_method, "identical-connectivity");
   ASSERT_EQ(a.joints.size(), b.joints.size());
-  double apart = 0.0;
-  for (size_t k = 0; k < d.poses.size(); ++k)
-    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
-  EXPECT_LT(apart / d.poses.size(), 0.004);
+  EXPECT_LT(mean_joints_apart(a, b, d.poses), 0.004);
 }
 
 #ifdef HSKEL_HAVE_CGAL
@@ -420,6 +425,26 @@ std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
     out.push_back(isotropic_remesh(poses[k], o));
   }
   return out;
+}
+
+// A shared set as given and with its poses remeshed (remesh_each), with the source on both.
+struct GivenAndRemeshed {
+  BenchmarkDataset d;
+  std::vector<Mesh> remeshed;
+  std::vector<const Mesh*> given, poses;
+  int given_source = -1, remeshed_source = -1;
+};
+
+GivenAndRemeshed given_and_remeshed(const std::string& data, const std::string& name) {
+  GivenAndRemeshed r;
+  r.d = load_shared_datasets(data, {name})[0];
+  r.remeshed = remesh_each(r.d.poses);
+  for (const Mesh& m : r.d.poses) r.given.push_back(&m);
+  for (const Mesh& m : r.remeshed) r.poses.push_back(&m);
+  r.given_source = r.d.source_vertex >= 0 ? r.d.source_vertex : choose_source(pose_geometry(r.d.poses[0])).vertex;
+  r.remeshed_source =
+      ClosestPointQuery(r.remeshed[0]).nearest_vertex(r.d.poses[0].V().row(r.given_source).transpose());
+  return r;
 }
 
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
@@ -466,22 +491,16 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // taper; 0.0102 with the fit held to per-curve levels.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
-  const std::vector<Mesh> remeshed = remesh_each(d.poses);
-  std::vector<const Mesh*> given, poses;
-  for (const Mesh& m : d.poses) given.push_back(&m);
-  for (const Mesh& m : remeshed) poses.push_back(&m);
-  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  const GivenAndRemeshed s = given_and_remeshed(data, "cat");
   auto run = [&](double taper) {
     ExtractOptions o;
     o.end_margin_taper = taper;
-    const ExtractResult a = extract_skeleton(given, d.source_vertex, o), b = extract_skeleton(poses, source, o);
-    double apart = 0.0;
-    for (size_t k = 0; k < d.poses.size(); ++k)
-      apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
+    const ExtractResult a = extract_skeleton(s.given, s.given_source, o);
+    const ExtractResult b = extract_skeleton(s.poses, s.remeshed_source, o);
+    const double apart = mean_joints_apart(a, b, s.d.poses);
     std::printf("cat, end margin taper %.2f: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", taper,
-                a.joints.size(), b.joints.size(), apart / d.poses.size());
-    return std::make_pair(a.joints.size() == b.joints.size(), apart / d.poses.size());
+                a.joints.size(), b.joints.size(), apart);
+    return std::make_pair(a.joints.size() == b.joints.size(), apart);
   };
   const auto [same_count, apart] = run(ExtractOptions{}.end_margin_taper);
   EXPECT_TRUE(same_count);
@@ -529,6 +548,7 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
         << "extremity " << e << " of pose 2 is on another limb";
   }
 }
+
 TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   // The cow's udder is a small bump whose Poisson maximum has a relative persistence of 0.0094-0.0100 on the
   // reference pose (as given and on two remeshings). The old default threshold, 0.01, sat on it: 10 extremities as
@@ -536,22 +556,13 @@ TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   // HarmonicFieldOptions::min_persistence is 0.0075 now, between the udder and the cheburashka's bumps (<= 0.0061).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
-  const std::vector<Mesh> remeshed = remesh_each(d.poses);
-  std::vector<const Mesh*> given, poses;
-  for (const Mesh& m : d.poses) given.push_back(&m);
-  for (const Mesh& m : remeshed) poses.push_back(&m);
-  const int gsource = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
-  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(gsource).transpose());
-  const ExtractOptions o;
-  const ExtractResult a = extract_skeleton(given, gsource, o), b = extract_skeleton(poses, source, o);
-  double apart = 0.0;
-  for (size_t k = 0; k < d.poses.size(); ++k)
-    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / d.poses[k].bbox_diagonal();
+  const GivenAndRemeshed s = given_and_remeshed(data, "cow");
+  const ExtractResult a = extract_skeleton(s.given, s.given_source), b = extract_skeleton(s.poses, s.remeshed_source);
+  const double apart = mean_joints_apart(a, b, s.d.poses);
   std::printf("cow: %zu / %zu extremities, %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
-              a.constraints.size(), b.constraints.size(), a.joints.size(), b.joints.size(), apart / d.poses.size());
+              a.constraints.size(), b.constraints.size(), a.joints.size(), b.joints.size(), apart);
   EXPECT_EQ(a.constraints.size(), b.constraints.size());
-  EXPECT_LT(apart / d.poses.size(), 0.01);
+  EXPECT_LT(apart, 0.01);
 }
 
 #endif
