@@ -218,6 +218,9 @@ int main(int argc, char** argv) {
   extract->add_option("--end-margin-taper", x_opts.end_margin_taper,
                       "Half-width of the end margin's tapered edge, local radii; 0: a hard edge")
       ->capture_default_str();
+  extract->add_option("--curvature-outlier-poses", x_opts.curvature_outlier_poses,
+                      "D ignores this many poses' largest curvature changes (0: the paper's largest change)")
+      ->capture_default_str();
   extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
                       "Descriptor difference below which symmetric limbs share their joints")
       ->capture_default_str();

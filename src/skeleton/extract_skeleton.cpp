@@ -178,6 +178,7 @@ bool ExtractOptions::is_valid(std::string* why) const {
     return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
   if (!(end_margin_taper >= 0.0 && end_margin_taper <= end_margin))
     return fail("end_margin_taper must be in [0, end_margin]");
+  if (curvature_outlier_poses < 0) return fail("curvature_outlier_poses must be >= 0");
   if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
@@ -548,8 +549,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (t > 0)
         arc[b][t] = arc[b][t - 1] + (c0.center - corr[b][t - 1].curve[R]->center).norm() / unit;
       const double h0 = mean_H(c0);
+      std::vector<double> change;
       for (int k = 0; k < N; ++k)
-        if (k != R) D[t] = std::max(D[t], std::abs(mean_H(*corr[b][t].curve[k]) - h0));
+        if (k != R) change.push_back(std::abs(mean_H(*corr[b][t].curve[k]) - h0));
+      std::sort(change.rbegin(), change.rend());
+      if (!change.empty())
+        D[t] = change[std::min(options.curvature_outlier_poses, std::max(0, static_cast<int>(change.size()) - 2))];
     }
     // Articulation change at t: windows of articulation_window local radii before and after t.
     auto centre = [&](int k, int u) { return corr[b][u].curve[k]->center; };

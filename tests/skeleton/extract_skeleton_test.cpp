@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -278,6 +280,10 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
     EXPECT_FALSE(t.is_valid(&why)) << taper;
     EXPECT_NE(why.find("end_margin_taper"), std::string::npos);
   }
+  ExtractOptions outliers;
+  outliers.curvature_outlier_poses = -1;
+  EXPECT_FALSE(outliers.is_valid(&why));
+  EXPECT_NE(why.find("curvature_outlier_poses"), std::string::npos);
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -488,7 +494,7 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // inside it as given and just outside it on remeshed poses, so one run had a spine joint and the other not. The
   // margins' edges are tapered now (ExtractOptions::end_margin_taper). Measured on these remeshings: 23 joints as
   // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, with the
-  // taper; 0.0102 with the fit held to per-curve levels.
+  // taper; 0.0102 with the fit held to per-curve levels; 0.0105 with D leaving out one pose's change.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cat");
@@ -563,6 +569,20 @@ TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
               a.constraints.size(), b.constraints.size(), a.joints.size(), b.joints.size(), apart);
   EXPECT_EQ(a.constraints.size(), b.constraints.size());
   EXPECT_LT(apart, 0.01);
+}
+
+TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
+  // D leaves out the largest curvature change over the poses (ExtractOptions::curvature_outlier_poses = 1). On these
+  // remeshings of the lion, with the largest change (0): 21 and 24 joints as given and remeshed, 0.0138 of the
+  // diagonal apart; now 21 and 23, 0.0113.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(data, "lion");
+  const ExtractResult a = extract_skeleton(s.given, s.given_source), b = extract_skeleton(s.poses, s.remeshed_source);
+  const double apart = mean_joints_apart(a, b, s.d.poses);
+  std::printf("lion: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", a.joints.size(),
+              b.joints.size(), apart);
+  EXPECT_LT(apart, 0.0125);
 }
 
 #endif

@@ -71,6 +71,15 @@ struct ExtractOptions {
   // (the cat's spine). Measured over remeshing seeds 1-3: mean triangulation invariance of the ten shared sets
   // 0.0097 -> 0.0092 (cat 0.0137 -> 0.0104, no set worse); CD-J2J against truth unchanged but for the remeshed
   // cheburashka's, 0.0590 -> 0.0594. A taper of 0.5 gave 0.0093.
+  // D at an isocurve is the largest change over the poses but for the curvature_outlier_poses largest (kept while
+  // at least two changes are left; 0: the paper's largest change). One pose's curvature can change without any
+  // articulation: on a pose of its own triangulation whose source or extremity sits elsewhere, the sections are
+  // cut elsewhere. A joint that bends in one pose only is still found by A, the largest articulation change.
+  // Measured over remeshing seeds 1-3 (docs/benchmarks.md, tenth session), 0 -> 1: mean triangulation invariance
+  // of the ten shared sets 0.0084 -> 0.0081 (lion 0.0141 -> 0.0124, wolf 0.0074 -> 0.0067, no set worse by more
+  // than 0.0002), synthetic figure 0.0012 -> 0.0015; CD-J2J against truth equal or lower (Fox 0.0401 -> 0.0391,
+  // synthetic 0.0123 -> 0.0116).
+  int curvature_outlier_poses = 1;
   double smoothing = 0.012;
   double end_margin = 1.5;
   double end_margin_taper = 0.75;
