@@ -453,6 +453,20 @@ GivenAndRemeshed given_and_remeshed(const std::string& data, const std::string& 
   return r;
 }
 
+// Both runs' skeletons and the mean distance between their joints (mean_joints_apart).
+struct BothRuns {
+  ExtractResult given, remeshed;
+  double apart = 0.0;
+};
+
+BothRuns extract_both(const GivenAndRemeshed& s, const ExtractOptions& o = {}) {
+  BothRuns r;
+  r.given = extract_skeleton(s.given, s.given_source, o);
+  r.remeshed = extract_skeleton(s.poses, s.remeshed_source, o);
+  r.apart = mean_joints_apart(r.given, r.remeshed, s.d.poses);
+  return r;
+}
+
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
   // triangulation. The hind hooves share their distance to the nose with the tail (one symmetry group of three),
@@ -501,12 +515,10 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   auto run = [&](double taper) {
     ExtractOptions o;
     o.end_margin_taper = taper;
-    const ExtractResult a = extract_skeleton(s.given, s.given_source, o);
-    const ExtractResult b = extract_skeleton(s.poses, s.remeshed_source, o);
-    const double apart = mean_joints_apart(a, b, s.d.poses);
+    const BothRuns r = extract_both(s, o);
     std::printf("cat, end margin taper %.2f: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", taper,
-                a.joints.size(), b.joints.size(), apart);
-    return std::make_pair(a.joints.size() == b.joints.size(), apart);
+                r.given.joints.size(), r.remeshed.joints.size(), r.apart);
+    return std::make_pair(r.given.joints.size() == r.remeshed.joints.size(), r.apart);
   };
   const auto [same_count, apart] = run(ExtractOptions{}.end_margin_taper);
   EXPECT_TRUE(same_count);
@@ -563,12 +575,12 @@ TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cow");
-  const ExtractResult a = extract_skeleton(s.given, s.given_source), b = extract_skeleton(s.poses, s.remeshed_source);
-  const double apart = mean_joints_apart(a, b, s.d.poses);
+  const BothRuns r = extract_both(s);
   std::printf("cow: %zu / %zu extremities, %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
-              a.constraints.size(), b.constraints.size(), a.joints.size(), b.joints.size(), apart);
-  EXPECT_EQ(a.constraints.size(), b.constraints.size());
-  EXPECT_LT(apart, 0.01);
+              r.given.constraints.size(), r.remeshed.constraints.size(), r.given.joints.size(),
+              r.remeshed.joints.size(), r.apart);
+  EXPECT_EQ(r.given.constraints.size(), r.remeshed.constraints.size());
+  EXPECT_LT(r.apart, 0.01);
 }
 
 TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
@@ -578,11 +590,10 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
-  const ExtractResult a = extract_skeleton(s.given, s.given_source), b = extract_skeleton(s.poses, s.remeshed_source);
-  const double apart = mean_joints_apart(a, b, s.d.poses);
-  std::printf("lion: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", a.joints.size(),
-              b.joints.size(), apart);
-  EXPECT_LT(apart, 0.0125);
+  const BothRuns r = extract_both(s);
+  std::printf("lion: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", r.given.joints.size(),
+              r.remeshed.joints.size(), r.apart);
+  EXPECT_LT(r.apart, 0.0125);
 }
 
 #endif
