@@ -102,8 +102,17 @@ TEST(FitJoints, TheAnswerDoesNotDependOnThePosesOrder) {
   double worst = 0.0;
   for (size_t i = 0; i < order.size(); ++i)
     worst = std::max(worst, (b.joints[i] - a.joints[order[i]]).rowwise().norm().maxCoeff());
-  std::printf("joints moved by reordering the poses: %.2e\n", worst);
+  // The isocurves take part: without them (the prior and the shared lengths alone) the joints are elsewhere, so
+  // the order-independence is not that of a problem the data term has dropped out of.
+  FitJointsInput prior_only = arm.input;
+  prior_only.curves.clear();
+  const FitJointsResult p = fit_joints(prior_only, o);
+  double data_moves = 0.0;
+  for (size_t k = 0; k < order.size(); ++k)
+    data_moves = std::max(data_moves, (p.joints[k] - a.joints[k]).rowwise().norm().maxCoeff());
+  std::printf("joints moved by reordering the poses: %.2e; by the isocurve terms: %.2e\n", worst, data_moves);
   EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(data_moves, 1e-3);
 }
 
 // The analytic Jacobians of the stage-7 costs against central numeric differences (Ceres' GradientChecker), at
