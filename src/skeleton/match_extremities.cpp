@@ -62,6 +62,12 @@ std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const E
 // A pose's assignment nearly ties for two extremities when swapping them raises its cost by less than this.
 constexpr double kAmbiguity = 0.35;
 
+// Weight of the cross-distance cue against the orientation votes (the vote of a settled pair with a clear
+// reading is 0.2-2.8). Measured on the remeshed crane and samba poses (3 benchmark seeds and the tests'
+// remeshing), whose feet swapped sides in 2 poses each: every side right from 3 to 10; 2 leaves 2 of the samba's
+// feet wrong, 15 swaps 4 of the horse gallop's hooves.
+constexpr double kCrossWeight = 5.0;
+
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
                                            const std::vector<Extremity>& extremities, int quantiles,
                                            double mirror_tolerance) {
@@ -263,27 +269,13 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
   out.separated = separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col);
   if (out.separated > 0)
     for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
-  // Mirror twins, read at the radii the reference chose for the pair; then the pairs whose assignment nearly ties,
-  // most ambiguous first. An extremity is tested once.
-  std::vector<std::pair<double, const MirrorPair*>> tests;
-  for (const MirrorPair& mp : reference.mirror_pairs) tests.emplace_back(-1.0, &mp);
-  for (const MirrorPair& mp : reference.alike_pairs) {
-    const double swap_cost =
-        cost(mp.a, col[mp.b]) + cost(mp.b, col[mp.a]) - cost(mp.a, col[mp.a]) - cost(mp.b, col[mp.b]);
-    if (swap_cost < kAmbiguity) tests.emplace_back(swap_cost, &mp);
-  }
-  std::stable_sort(tests.begin(), tests.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<bool> tested(nr, false);
-  for (const auto& [swap_cost, mpp] : tests) {
-    const MirrorPair& mp = *mpp;
+  // The orientation vote of a pair as assigned now: each landmark votes for its reading, weighted by how clear the
+  // orientation is there on the reference and on the pose; > 0 keeps the assignment, < 0 swaps it.
+  auto orientation_vote = [&](const MirrorPair& mp) {
     const int i = mp.a, j = mp.b;
-    if (tested[i] || tested[j]) continue;
-    tested[i] = tested[j] = true;
     const Eigen::VectorXd field = orientation_field(pose, pose_d[col[i]], pose_d[col[j]]);
     const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
     const MirrorOrientation ok = orientation_in_balls(pose, from_source, field, {rk})[0];
-    // Each landmark votes for its reading, weighted by how clear the orientation is there on the reference and
-    // on the pose.
     double vote = mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
     for (const MirrorCue& cue : mp.cues) {
       const Eigen::VectorXd& dl = pose_d[col[cue.landmark]];
@@ -291,10 +283,63 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
       const MirrorOrientation ol = orientation_in_balls(pose, dl, field, {rl})[0];
       vote += cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
     }
+    return vote;
+  };
+  // Which pairs are tested, in which order (an extremity is tested once): first the mirror twins, and the alike
+  // pairs of two extremities that have no twin (a human's hands, when their descriptors differ by more than the
+  // mirror tolerance on the reference), clearest vote first; then the other alike pairs whose assignment nearly
+  // ties, most ambiguous first.
+  std::vector<bool> in_twins(nr, false);
+  for (const MirrorPair& mp : reference.mirror_pairs) in_twins[mp.a] = in_twins[mp.b] = true;
+  struct Test {
+    double key;
+    const MirrorPair* pair;
+    bool settles;  // decided like a twin pair, then a landmark for the cross distances of the pairs after it
+  };
+  std::vector<Test> tests;
+  for (const MirrorPair& mp : reference.mirror_pairs) tests.push_back({-std::abs(orientation_vote(mp)), &mp, true});
+  std::vector<Test> later;
+  for (const MirrorPair& mp : reference.alike_pairs) {
+    const double swap_cost =
+        cost(mp.a, col[mp.b]) + cost(mp.b, col[mp.a]) - cost(mp.a, col[mp.a]) - cost(mp.b, col[mp.b]);
+    if (!(swap_cost < kAmbiguity)) continue;
+    if (!in_twins[mp.a] && !in_twins[mp.b])
+      tests.push_back({-std::abs(orientation_vote(mp)), &mp, true});
+    else
+      later.push_back({swap_cost, &mp, false});
+  }
+  auto by_key = [](const Test& x, const Test& y) { return x.key < y.key; };
+  std::stable_sort(tests.begin(), tests.end(), by_key);
+  std::stable_sort(later.begin(), later.end(), by_key);
+  tests.insert(tests.end(), later.begin(), later.end());
+  // Cross distances: a reflection swaps both members of every pair, so the geodesic distances from a pair's members
+  // to a settled pair's (isometry-invariant) tell a straight assignment from a crossed one relative to it; the
+  // orientation cannot (a human's feet seen from its head, hands and each other: its votes for the feet are
+  // 0.003-0.12 against 0.35-0.63 for the hands on the crane). For pair (i, j), over the members c of the pairs
+  // settled before it, S = sum |d0(i, c) - d(i, c)| + |d0(j, c) - d(j, c)| (distances over sqrt(area)), W the same
+  // with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S).
+  std::vector<bool> tested(nr, false);
+  std::vector<const MirrorPair*> settled;
+  for (const Test& t : tests) {
+    const MirrorPair& mp = *t.pair;
+    const int i = mp.a, j = mp.b;
+    if (tested[i] || tested[j]) continue;
+    tested[i] = tested[j] = true;
+    double vote = orientation_vote(mp);
+    double straight = 0.0, swapped = 0.0;
+    for (const MirrorPair* other : settled)
+      for (int c : {other->a, other->b}) {
+        const double ric = ref_pair(i, c), rjc = ref_pair(j, c);
+        const double pic = cand_pair(col[i], col[c]), pjc = cand_pair(col[j], col[c]);
+        straight += std::abs(ric - pic) + std::abs(rjc - pjc);
+        swapped += std::abs(ric - pjc) + std::abs(rjc - pic);
+      }
+    if (straight + swapped > 0.0) vote += kCrossWeight * (swapped - straight) / (swapped + straight);
     if (vote < 0.0) {
       std::swap(col[i], col[j]);
       ++out.mirror_swaps;
     }
+    if (t.settles) settled.push_back(&mp);
   }
   for (int i = 0; i < nr; ++i) {
     out.vertices[i] = cand[col[i]].vertex;

@@ -503,6 +503,65 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   }
 }
 
+TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
+  // A human's feet, seen from its head, its hands and each other, have an unclear orientation. On remesh_each's
+  // triangulations (edge lengths by pose index) the crane's poses 4 and 6 and the samba's poses 2 and 4 had their
+  // feet swapped (orientation votes 0.003-0.27, some of the wrong sign). The feet's geodesic distances to the hands,
+  // settled first, tell a straight assignment from a crossed one. On the benchmark's seed-3 triangulations of the
+  // crane (edge lengths 0.901666, 0.998423 and 0.921671 times the base), with the source chosen automatically, the
+  // hands are no twins on the reference (an alike pair) and were tested after the feet, whose wrong sides they then
+  // followed: all four extremities of poses 1 and 6 were wrong. Now each extremity is the reference's limb.
+  HSKEL_REQUIRE_SHARED(dir, "vlasic-mesh-animation/crane");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  struct Case {
+    std::string name;
+    std::vector<size_t> picked;
+    std::vector<double> factor;  // of the edge length, per picked pose
+    bool automatic_source;
+  };
+  auto by_index = [](const std::vector<size_t>& picked) {
+    std::vector<double> f;
+    for (size_t k : picked) f.push_back(1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
+    return f;
+  };
+  const std::vector<Case> cases{{"crane", {0, 4, 6}, by_index({0, 4, 6}), false},
+                                {"samba", {0, 2, 4}, by_index({0, 2, 4}), false},
+                                {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true}};
+  for (const Case& c : cases) {
+    const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
+    std::vector<Mesh> remeshed;
+    for (size_t i = 0; i < c.picked.size(); ++i) {
+      const Mesh& m = d.poses[c.picked[i]];
+      IsotropicRemeshOptions o;
+      o.target_edge_length = c.factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
+      remeshed.push_back(isotropic_remesh(m, o));
+    }
+    std::vector<const Mesh*> poses;
+    for (const Mesh& m : remeshed) poses.push_back(&m);
+    int source = -1;
+    if (!c.automatic_source) {
+      const int given = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+      source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(given).transpose());
+    }
+    ExtractOptions o;
+    o.refine = false;
+    const ExtractResult r = extract_skeleton(poses, source, o);
+    ASSERT_EQ(r.constraints.size(), 4u) << c.name << ": feet and hands";
+    std::vector<std::unique_ptr<ClosestPointQuery>> given;
+    for (size_t k : c.picked) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[k]));
+    for (size_t e = 0; e < r.constraints.size(); ++e) {
+      const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
+      for (size_t i = 1; i < c.picked.size(); ++i) {
+        const Mesh& given_pose = d.poses[c.picked[i]];
+        const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
+        EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), 0.05 * given_pose.bbox_diagonal())
+            << c.name << (c.automatic_source ? " (automatic source)" : "") << ": extremity " << e << " in pose "
+            << c.picked[i] << " is another limb's (left and right swapped?)";
+      }
+    }
+  }
+}
+
 TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // The cat's spine is a short, thick branch: the end margins leave a narrow window, and the peak of its D fell
   // inside it as given and just outside it on remeshed poses, so one run had a spine joint and the other not. The

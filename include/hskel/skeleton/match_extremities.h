@@ -10,10 +10,14 @@
 // mirror twins (left/right) have identical costs and are then told apart by the surface orientation: the
 // sign of  sum over faces near a landmark of  A_f n_f . (grad d_a x grad d_b)  (an intrinsic quantity that
 // flips under reflection and survives bending; mirror_orientation below) must be the reference's. The landmarks
-// are the source and every other extremity, each voting with the orientation's clarity there. Measured on the
-// remeshed poses of the ten shared sets (405 extremity-pose pairs, sides known from the original poses' shared
-// triangulation): 104 on the wrong side with the source alone and twins only in groups of exactly two, 8 now
-// (crane and samba, 4 each).
+// are the source and every other extremity, each voting with the orientation's clarity there. The pairs are
+// decided one at a time, the clearest vote first, and each later one also by its geodesic distances to the members
+// of the pairs decided before it (a reflection swaps every pair, so these tell a straight assignment from a crossed
+// one; a human's feet have no clear orientation, but their distances to the hands have). Measured on the remeshed
+// poses of the ten shared sets (407 extremity-pose pairs per benchmark seed, sides known from the original poses'
+// shared triangulation): 104 on the wrong side with the source alone and twins only in groups of exactly two; 8
+// with every extremity voting (crane and samba, 4 each, on each of seeds 1-3); with the cross distances 0 on seeds 1
+// and 2, 2 on seed 3 (a cat pose whose source was mapped 0.12 of the diagonal off).
 
 #pragma once
 
