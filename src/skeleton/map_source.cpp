@@ -101,6 +101,9 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
 // Hand-written: a small quadratic assignment, which no available library solves.
 constexpr int kMaxTips = 9;
 
+// A shape cost this much lower than the current vertex's moves the source (see the refinement below).
+constexpr double kClearlyBetter = 0.8;
+
 std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, const Tips& pt, double pose_area) {
   const bool ref_rows = rt.vertex.size() <= pt.vertex.size();
   const Tips& A = ref_rows ? rt : pt;  // the smaller set, matched fully
@@ -163,6 +166,8 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
   if (refine_samples < 0 || refine_samples > 1000) return fail("refine_samples must be in [0, 1000]");
   if (!(refine_radius > 0.0)) return fail("refine_radius must be > 0");
+  if (candidate_samples < 0 || candidate_samples > 1000) return fail("candidate_samples must be in [0, 1000]");
+  if (!(candidate_fit_ratio >= 1.0)) return fail("candidate_fit_ratio must be >= 1");
   return true;
 }
 
@@ -244,6 +249,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   std::vector<int> hypothesis(drops.size(), -1);
   std::vector<double> best_fit(drops.size(), std::numeric_limits<double>::infinity());
   std::vector<double> r2(anchors.size());
+  std::vector<double> fit_all(pm.num_vertices(), std::numeric_limits<double>::infinity());  // of the first hypothesis
   for (int x = 0; x < pm.num_vertices(); ++x) {
     if (pm.vertex_component()[x] != pose.component) continue;
     for (size_t a = 0; a < anchors.size(); ++a) {
@@ -256,6 +262,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
       double fit = 0.0;
       for (size_t a = 0; a + drops[h] < r2.size(); ++a) fit += r2[a];
       if (fit < best_fit[h]) best_fit[h] = fit, hypothesis[h] = x;
+      if (h == 0) fit_all[x] = fit;
     }
   }
   if (hypothesis[0] < 0) throw InvalidInput("map_source: the pose's main component has no vertex");
@@ -270,6 +277,40 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     PointShape sh = point_shape(pose, dh, o);
     const double c = shape_cost(sh, source_shape);
     if (c < cost) cost = c, vertex = hypothesis[h], shape = std::move(sh), dist = std::move(dh);
+  }
+  // Candidates elsewhere: the trilateration's residuals can be nearly as small at other places (the back of a round
+  // head, the other side of a muzzle) as at the source, and its minimum can sit at the wrong one. The vertices whose
+  // fit is within candidate_fit_ratio of the best are sampled by farthest points, refine_radius apart and at least
+  // that far from the best fit, up to candidate_samples; the sample of nearest shape replaces the vertex if its shape
+  // is clearly nearer (20% lower cost) the source's. Measured on the remeshed poses of the ten shared sets (80 per
+  // seed): sources more than 3% of the diagonal off 10 -> 6 (seed 1) and 15 -> 13 (seed 2), mean error 0.029 ->
+  // 0.020 and 0.033 -> 0.028, with 3.7 samples per pose on average (10 on the horse). Samples without a spacing (12
+  // per pose) fixed fewer poses (7 off on seed 1) and broke others.
+  if (o.candidate_samples > 0) {
+    std::vector<int> candidates;
+    for (int x = 0; x < pm.num_vertices(); ++x)
+      if (fit_all[x] <= o.candidate_fit_ratio * best_fit[0]) candidates.push_back(x);
+    const double spacing2 = std::pow(o.refine_radius * pscale, 2);
+    std::vector<double> nearest(candidates.size());  // squared distance to the best fit and the samples so far
+    for (size_t i = 0; i < candidates.size(); ++i)
+      nearest[i] = (pm.V().row(candidates[i]) - pm.V().row(hypothesis[0])).squaredNorm();
+    int best = -1;
+    double best_cost = std::numeric_limits<double>::infinity();
+    PointShape best_shape;
+    Eigen::VectorXd best_dist;
+    for (int n = 0; n < o.candidate_samples && !candidates.empty(); ++n) {
+      const size_t far = static_cast<size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+      if (!(nearest[far] > spacing2)) break;
+      const int x = candidates[far];
+      for (size_t i = 0; i < candidates.size(); ++i)
+        nearest[i] = std::min(nearest[i], (pm.V().row(candidates[i]) - pm.V().row(x)).squaredNorm());
+      Eigen::VectorXd dx = pose.geodesic->distance({x});
+      PointShape sx = point_shape(pose, dx, o);
+      const double c = shape_cost(sx, source_shape);
+      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx), best_dist = std::move(dx);
+    }
+    if (best >= 0 && best_cost < kClearlyBetter * cost && dist[best] > o.refine_radius * pscale)
+      vertex = best, shape = std::move(best_shape), dist = std::move(best_dist), cost = best_cost;
   }
   // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
@@ -302,7 +343,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
     // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
     // samba sources 0.01 -> 0.03 off).
-    if (!(best_cost < (round == 0 ? 0.8 : 1.0) * cost)) break;
+    if (!(best_cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
     vertex = best, shape = std::move(best_shape), dist = std::move(best_dist), cost = best_cost;
   }
   // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The

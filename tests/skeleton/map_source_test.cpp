@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "hskel/core/error.h"
@@ -114,6 +115,43 @@ TEST(MapSource, CatNoseOnRemeshedPoses) {
   for (double e : errors) near += e < 0.03, listed += " " + std::to_string(e);
   EXPECT_GE(near, 5) << "errors:" << listed;
 }
+
+// The benchmark's seed-1 triangulations (edge lengths x the base for each pose) of a reference and one pose where
+// the trilateration's best fit is on the wrong side of the head: the cheburashka's pose 2 (the back of its round
+// head, 0.237 of the diagonal off) and the lion's pose 1 (0.143 off). The candidates that fit nearly as well are
+// scored by shape too, and the nose's is clearly nearer: measured 0.002 and 0.001.
+TEST(MapSource, SourceOnTheRightSideOfTheHeadOnRemeshedPoses) {
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  struct Case {
+    std::string name;
+    size_t pose;
+    double ref_factor, pose_factor;
+  };
+  for (const Case& c : {Case{"cheburashka", 2, 0.905535, 0.906889}, Case{"lion", 1, 1.098397, 1.059148}}) {
+    const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
+    auto remeshed = [&](size_t k, double factor) {
+      IsotropicRemeshOptions o;
+      o.target_edge_length =
+          factor * 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * d.poses[0].num_faces()));
+      return isotropic_remesh(d.poses[k], o);
+    };
+    const Mesh ref = remeshed(0, c.ref_factor), pose = remeshed(c.pose, c.pose_factor);
+    const int source = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+    const PoseGeometry gr = pose_geometry(ref), gp = pose_geometry(pose);
+    const int ref_source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(source).transpose());
+    auto error = [&](const MapSourceOptions& o) {
+      const SourceMatch m = map_source(gr, ref_source, gp, o);
+      return (pose.V().row(m.vertex) - d.poses[c.pose].V().row(source)).norm() / d.poses[c.pose].bbox_diagonal();
+    };
+    MapSourceOptions without;
+    without.candidate_samples = 0;
+    const double now = error({}), before = error(without);
+    std::printf("%s pose %zu: source %.3f of the diagonal off (%.3f without the candidates)\n", c.name.c_str(),
+                c.pose, now, before);
+    EXPECT_LT(now, 0.03) << c.name;
+  }
+}
 #endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
@@ -125,6 +163,20 @@ TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
   EXPECT_EQ(s.vertex, 17);
   EXPECT_EQ(s.method, "identical-connectivity");
   EXPECT_THROW(map_source(a, -1, b), InvalidInput);
+}
+
+TEST(MapSource, InvalidOptionsThrow) {
+  const PoseGeometry g = pose_geometry(figure().poses[0].mesh);
+  MapSourceOptions o;
+  o.candidate_samples = -1;
+  EXPECT_THROW(SourceMapper(g, 0, o), InvalidInput);
+  o = {};
+  o.candidate_fit_ratio = 0.5;
+  EXPECT_THROW(SourceMapper(g, 0, o), InvalidInput);
+  o = {};
+  o.refine_radius = 0.0;
+  EXPECT_THROW(SourceMapper(g, 0, o), InvalidInput);
+  EXPECT_NO_THROW(SourceMapper(g, 0, MapSourceOptions{}));
 }
 
 TEST(MapSource, AutomaticSourceIsTheHeadOfTheSymmetricFigure) {

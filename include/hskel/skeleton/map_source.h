@@ -8,8 +8,10 @@
 //   tip match    reference tips matched one-to-one to the pose's tips by their mutual geodesic distances, their
 //                descriptors and their bulk (area near the tip);
 //   source       trilaterated: the pose vertex whose geodesic distances to the matched far tips (feet, tail)
-//                best reproduce the reference source's (trimmed least squares), refined within refine_radius
-//                to the sampled vertex whose descriptor and bulk are nearest the source's; a source on a tip (the
+//                best reproduce the reference source's (trimmed least squares); a vertex elsewhere that fits
+//                nearly as well (candidate_fit_ratio) and whose descriptor and bulk are clearly nearer the
+//                source's replaces it; refined within refine_radius to the sampled vertex whose descriptor and
+//                bulk are nearest the source's; a source on a tip (the
 //                nose) then snaps to the pose tip (within head_radius of that vertex, or matched to the source's
 //                tip) whose descriptor and bulk are nearer the source's than the vertex's own.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
@@ -33,6 +35,8 @@ struct MapSourceOptions {
   double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio of mirror tips
   int refine_samples = 16;         // the mapped source is refined by shape among this many vertices (0: off)
   double refine_radius = 0.05;     // ... within this geodesic radius / sqrt(area), then within a third of it
+  int candidate_samples = 12;      // before that, up to this many vertices elsewhere whose trilateration fit is
+  double candidate_fit_ratio = 4.0;  // ... within this ratio of the best are scored by shape too (0 samples: off)
   bool is_valid(std::string* why) const;
 };
 
