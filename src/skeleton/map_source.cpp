@@ -47,6 +47,35 @@ double shape_cost(const PointShape& p, const PointShape& ref) {
          std::abs(std::log(std::max(p.fine_bulk, 1e-12) / std::max(ref.fine_bulk, 1e-12)));
 }
 
+// The vertex of `pool` whose shape is nearest the source's, among up to `samples` of them picked by farthest points
+// (Euclidean) from `from` (itself no sample), each more than `spacing` from `from` and the samples before it.
+struct ShapeSample {
+  int vertex = -1;
+  double cost = std::numeric_limits<double>::infinity();
+  PointShape shape;
+  Eigen::VectorXd distance;  // geodesic distance from the vertex
+};
+
+ShapeSample best_shape_sample(const PoseGeometry& pose, const std::vector<int>& pool, int from, int samples,
+                              double spacing, const PointShape& source_shape, const MapSourceOptions& o) {
+  const Mesh& m = *pose.mesh;
+  std::vector<double> nearest(pool.size());  // squared distance to `from` and the samples so far
+  for (size_t i = 0; i < pool.size(); ++i) nearest[i] = (m.V().row(pool[i]) - m.V().row(from)).squaredNorm();
+  ShapeSample best;
+  for (int n = 0; n < samples && !pool.empty(); ++n) {
+    const size_t far = static_cast<size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    if (!(nearest[far] > spacing * spacing)) break;
+    const int x = pool[far];
+    for (size_t i = 0; i < pool.size(); ++i)
+      nearest[i] = std::min(nearest[i], (m.V().row(pool[i]) - m.V().row(x)).squaredNorm());
+    Eigen::VectorXd dx = pose.geodesic->distance({x});
+    PointShape sx = point_shape(pose, dx, o);
+    const double c = shape_cost(sx, source_shape);
+    if (c < best.cost) best.cost = c, best.vertex = x, best.shape = std::move(sx), best.distance = std::move(dx);
+  }
+  return best;
+}
+
 struct Tips {
   std::vector<int> vertex;
   std::vector<Eigen::VectorXd> distance;    // geodesic distance field from each tip
@@ -290,27 +319,10 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     std::vector<int> candidates;
     for (int x = 0; x < pm.num_vertices(); ++x)
       if (fit_all[x] <= o.candidate_fit_ratio * best_fit[0]) candidates.push_back(x);
-    const double spacing2 = std::pow(o.refine_radius * pscale, 2);
-    std::vector<double> nearest(candidates.size());  // squared distance to the best fit and the samples so far
-    for (size_t i = 0; i < candidates.size(); ++i)
-      nearest[i] = (pm.V().row(candidates[i]) - pm.V().row(hypothesis[0])).squaredNorm();
-    int best = -1;
-    double best_cost = std::numeric_limits<double>::infinity();
-    PointShape best_shape;
-    Eigen::VectorXd best_dist;
-    for (int n = 0; n < o.candidate_samples && !candidates.empty(); ++n) {
-      const size_t far = static_cast<size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
-      if (!(nearest[far] > spacing2)) break;
-      const int x = candidates[far];
-      for (size_t i = 0; i < candidates.size(); ++i)
-        nearest[i] = std::min(nearest[i], (pm.V().row(candidates[i]) - pm.V().row(x)).squaredNorm());
-      Eigen::VectorXd dx = pose.geodesic->distance({x});
-      PointShape sx = point_shape(pose, dx, o);
-      const double c = shape_cost(sx, source_shape);
-      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx), best_dist = std::move(dx);
-    }
-    if (best >= 0 && best_cost < kClearlyBetter * cost && dist[best] > o.refine_radius * pscale)
-      vertex = best, shape = std::move(best_shape), dist = std::move(best_dist), cost = best_cost;
+    ShapeSample best = best_shape_sample(pose, candidates, hypothesis[0], o.candidate_samples,
+                                         o.refine_radius * pscale, source_shape, o);
+    if (best.vertex >= 0 && best.cost < kClearlyBetter * cost && dist[best.vertex] > o.refine_radius * pscale)
+      vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
   }
   // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
@@ -321,30 +333,13 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     std::vector<int> ball;
     for (int x = 0; x < pm.num_vertices(); ++x)
       if (dist[x] < radius && x != vertex) ball.push_back(x);
-    std::vector<double> nearest(ball.size());
-    for (size_t i = 0; i < ball.size(); ++i) nearest[i] = (pm.V().row(ball[i]) - pm.V().row(vertex)).squaredNorm();
-    int best = vertex;
-    PointShape best_shape;
-    Eigen::VectorXd best_dist;
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (int n = 1; n < o.refine_samples && !ball.empty(); ++n) {  // the vertex itself is the first sample
-      size_t far = 0;
-      for (size_t i = 1; i < ball.size(); ++i)
-        if (nearest[i] > nearest[far]) far = i;
-      if (!(nearest[far] > 0.0)) break;
-      const int x = ball[far];
-      for (size_t i = 0; i < ball.size(); ++i)
-        nearest[i] = std::min(nearest[i], (pm.V().row(ball[i]) - pm.V().row(x)).squaredNorm());
-      Eigen::VectorXd dx = pose.geodesic->distance({x});
-      PointShape sx = point_shape(pose, dx, o);
-      const double c = shape_cost(sx, source_shape);
-      if (c < best_cost) best_cost = c, best = x, best_shape = std::move(sx), best_dist = std::move(dx);
-    }
+    // The vertex itself is the first sample.
+    ShapeSample best = best_shape_sample(pose, ball, vertex, o.refine_samples - 1, 0.0, source_shape, o);
     // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
     // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
     // samba sources 0.01 -> 0.03 off).
-    if (!(best_cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
-    vertex = best, shape = std::move(best_shape), dist = std::move(best_dist), cost = best_cost;
+    if (!(best.cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
+    vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
   }
   // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
   // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
