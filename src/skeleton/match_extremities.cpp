@@ -295,18 +295,25 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
     double key;
     const MirrorPair* pair;
     bool settles;  // decided like a twin pair, then a landmark for the cross distances of the pairs after it
+    double vote;   // its orientation vote on the assignment before any swap (NaN: not computed)
   };
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
   std::vector<Test> tests;
-  for (const MirrorPair& mp : reference.mirror_pairs) tests.push_back({-std::abs(orientation_vote(mp)), &mp, true});
+  for (const MirrorPair& mp : reference.mirror_pairs) {
+    const double v = orientation_vote(mp);
+    tests.push_back({-std::abs(v), &mp, true, v});
+  }
   std::vector<Test> later;
   for (const MirrorPair& mp : reference.alike_pairs) {
     const double swap_cost =
         cost(mp.a, col[mp.b]) + cost(mp.b, col[mp.a]) - cost(mp.a, col[mp.a]) - cost(mp.b, col[mp.b]);
     if (!(swap_cost < kAmbiguity)) continue;
-    if (!in_twins[mp.a] && !in_twins[mp.b])
-      tests.push_back({-std::abs(orientation_vote(mp)), &mp, true});
-    else
-      later.push_back({swap_cost, &mp, false});
+    if (!in_twins[mp.a] && !in_twins[mp.b]) {
+      const double v = orientation_vote(mp);
+      tests.push_back({-std::abs(v), &mp, true, v});
+    } else {
+      later.push_back({swap_cost, &mp, false, unknown});
+    }
   }
   auto by_key = [](const Test& x, const Test& y) { return x.key < y.key; };
   std::stable_sort(tests.begin(), tests.end(), by_key);
@@ -325,7 +332,8 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
     const int i = mp.a, j = mp.b;
     if (tested[i] || tested[j]) continue;
     tested[i] = tested[j] = true;
-    double vote = orientation_vote(mp);
+    // A swap before this test changes the landmarks' assignment, and so the vote; otherwise the one from ordering.
+    double vote = out.mirror_swaps > 0 || std::isnan(t.vote) ? orientation_vote(mp) : t.vote;
     double straight = 0.0, swapped = 0.0;
     for (const MirrorPair* other : settled)
       for (int c : {other->a, other->b}) {
