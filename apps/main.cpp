@@ -242,6 +242,10 @@ int main(int argc, char** argv) {
   extract->add_option("--kink-reach", x_opts.joint_kink_reach,
                       "A joint moves at most this far (arc length / sqrt(area)) to where its branch bends; 0: off")
       ->capture_default_str();
+  extract->add_option("--chain-reach", x_opts.joint_chain_reach,
+                      "On a branch with several joints, each moves at most this far (arc length / sqrt(area)) to "
+                      "where the whole chain is best cut into straight stretches; 0: they stay")
+      ->capture_default_str();
   extract->add_option("--junction-reach", x_opts.junction_reach,
                       "A junction moves at most this many body radii from its Reeb node to where the axes meet")
       ->capture_default_str();

@@ -189,7 +189,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
     return fail("limb_saddle_offset must be in [0, 20] level spacings");
   if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
   if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
-  if (!(joint_kink_reach >= 0.0)) return fail("joint_kink_reach must be >= 0");
+  if (!(joint_kink_reach >= 0.0) || !(joint_chain_reach >= 0.0))
+    return fail("joint_kink_reach and joint_chain_reach must be >= 0");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -626,7 +627,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
     std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
-    if (options.joint_kink_reach > 0.0 && !maxima.empty()) {
+    if ((options.joint_kink_reach > 0.0 || options.joint_chain_reach > 0.0) && !maxima.empty()) {
       std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
       for (size_t i = 0; i < members.size(); ++i)
         for (int k = 0; k < N; ++k) {
@@ -634,7 +635,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           for (int u : us) path.push_back(corr[members[i]][t_of[i].at(u)].curve[k]->center);
           paths.push_back(std::move(path));
         }
-      maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, paths);
+      maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
     }
     for (int t : maxima) {
       for (int m : members) candidates[m].push_back(us[t]);

@@ -24,7 +24,7 @@ double line_residual(const std::vector<std::vector<Eigen::Vector3d>>& paths, int
 }
 
 std::vector<int> place_at_kinks(const std::vector<int>& maxima, const std::vector<double>& s,
-                                const std::vector<bool>& allowed, double reach,
+                                const std::vector<bool>& allowed, double reach, double chain_reach,
                                 const std::vector<std::vector<Eigen::Vector3d>>& paths) {
   const int S = static_cast<int>(s.size());
   if (static_cast<int>(allowed.size()) != S) throw InvalidInput("place_at_kinks: s and allowed differ in size");
@@ -33,21 +33,53 @@ std::vector<int> place_at_kinks(const std::vector<int>& maxima, const std::vecto
   for (size_t j = 0; j < maxima.size(); ++j)
     if (maxima[j] < 0 || maxima[j] >= S || (j > 0 && maxima[j] <= maxima[j - 1]))
       throw InvalidInput("place_at_kinks: maxima must be increasing positions along the branch");
-  std::vector<int> out = maxima;
-  for (size_t j = 0; j < maxima.size(); ++j) {
-    const int prev = j > 0 ? maxima[j - 1] : 0, next = j + 1 < maxima.size() ? maxima[j + 1] : S - 1;
-    auto admissible = [&](int t) {
-      return t >= prev + 3 && t <= next - 3 && allowed[t] && std::abs(s[t] - s[maxima[j]]) <= reach;
-    };
-    auto residual = [&](int t) { return line_residual(paths, prev, t) + line_residual(paths, t, next); };
-    // Ties keep the maximum where it is (a straight branch has no bend to move to).
-    double best = admissible(maxima[j]) ? residual(maxima[j]) : std::numeric_limits<double>::infinity();
-    for (int t = prev + 3; t <= next - 3; ++t) {
-      if (t == maxima[j] || !admissible(t)) continue;
-      const double r = residual(t);
-      if (r < best) best = r, out[j] = t;
+  const int m = static_cast<int>(maxima.size());
+  if (m == 0) return {};
+  const double r = m >= 2 ? chain_reach : reach;
+  // Each joint's candidate positions, its maximum first: ties keep the maxima where they are (a straight branch
+  // has no bend to move to). A maximum with no admissible position stays.
+  std::vector<std::vector<int>> cand(m);
+  for (int j = 0; j < m; ++j) {
+    auto admissible = [&](int t) { return t >= 3 && t <= S - 4 && allowed[t] && std::abs(s[t] - s[maxima[j]]) <= r; };
+    cand[j].push_back(maxima[j]);
+    for (int t = 3; t <= S - 4; ++t)
+      if (t != maxima[j] && admissible(t)) cand[j].push_back(t);
+    if (!admissible(maxima[j]) && cand[j].size() > 1) cand[j].erase(cand[j].begin());
+  }
+  // Dynamic programming over the joints in order: cost[j][a] is the least residual of the stretches from the
+  // branch's start to joint j at cand[j][a]; each stretch keeps at least 4 positions. Written by hand: a shortest
+  // path over a few hundred candidates, no library needed.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(m);
+  std::vector<std::vector<int>> from(m);
+  for (int j = 0; j < m; ++j) {
+    cost[j].assign(cand[j].size(), inf);
+    from[j].assign(cand[j].size(), -1);
+    for (size_t a = 0; a < cand[j].size(); ++a) {
+      const int t = cand[j][a];
+      if (j == 0) {
+        if (t >= 3) cost[0][a] = line_residual(paths, 0, t);
+        continue;
+      }
+      for (size_t b = 0; b < cand[j - 1].size(); ++b) {
+        const int u = cand[j - 1][b];
+        if (t < u + 3 || cost[j - 1][b] == inf) continue;
+        const double c = cost[j - 1][b] + line_residual(paths, u, t);
+        if (c < cost[j][a]) cost[j][a] = c, from[j][a] = static_cast<int>(b);
+      }
     }
   }
+  double best = inf;
+  int at = -1;
+  for (size_t a = 0; a < cand[m - 1].size(); ++a) {
+    const int t = cand[m - 1][a];
+    if (t > S - 4 || cost[m - 1][a] == inf) continue;
+    const double c = cost[m - 1][a] + line_residual(paths, t, S - 1);
+    if (c < best) best = c, at = static_cast<int>(a);
+  }
+  if (at < 0) return maxima;  // no admissible split (a branch too short for its joints' stretches)
+  std::vector<int> out(m);
+  for (int j = m - 1; j >= 0; --j) out[j] = cand[j][at], at = from[j][at];
   return out;
 }
 

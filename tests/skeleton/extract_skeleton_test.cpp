@@ -284,6 +284,10 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   outliers.curvature_outlier_poses = -1;
   EXPECT_FALSE(outliers.is_valid(&why));
   EXPECT_NE(why.find("curvature_outlier_poses"), std::string::npos);
+  ExtractOptions chain;
+  chain.joint_chain_reach = -0.01;
+  EXPECT_FALSE(chain.is_valid(&why));
+  EXPECT_NE(why.find("joint_chain_reach"), std::string::npos);
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -645,7 +649,9 @@ TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
 TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // D leaves out the largest curvature change over the poses (ExtractOptions::curvature_outlier_poses = 1). On these
   // remeshings of the lion, with the largest change (0): 21 and 24 joints as given and remeshed, 0.0138 of the
-  // diagonal apart; now 21 and 23, 0.0113.
+  // diagonal apart; 21 and 23, 0.0113, without it. Since a chain's joints are placed together
+  // (ExtractOptions::joint_chain_reach) 0.0121: here the remeshed tail has three joints against two as given, and
+  // three spread over the tail sit farther from two than three at the score's maxima.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
@@ -653,6 +659,37 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   std::printf("lion: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", r.given.joints.size(),
               r.remeshed.joints.size(), r.apart);
   EXPECT_LT(r.apart, 0.0125);
+}
+
+TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing) {
+  // The lion's tail bends evenly, so its score has two peaks on a plateau, at other places on another
+  // triangulation. Placed together where the whole tail is best cut into straight stretches
+  // (ExtractOptions::joint_chain_reach), its joints agree. On the benchmark's seed-3 triangulations (edge lengths
+  // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
+  // joint_kink_reach, 0.0092 now.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
+  const std::vector<double> factor{1.094976, 0.967511, 1.010851, 0.978233, 1.083071, 0.991862};
+  ASSERT_EQ(d.poses.size(), factor.size());
+  std::vector<Mesh> remeshed;
+  for (size_t k = 0; k < d.poses.size(); ++k) {
+    const Mesh& m = d.poses[k];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[k] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
+    remeshed.push_back(isotropic_remesh(m, o));
+  }
+  std::vector<const Mesh*> given, poses;
+  for (const Mesh& m : d.poses) given.push_back(&m);
+  for (const Mesh& m : remeshed) poses.push_back(&m);
+  const int source = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+  const int remeshed_source =
+      ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(source).transpose());
+  const ExtractResult a = extract_skeleton(given, source), b = extract_skeleton(poses, remeshed_source);
+  const double apart = mean_joints_apart(a, b, d.poses);
+  std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
+              a.joints.size(), b.joints.size(), apart);
+  EXPECT_LT(apart, 0.0100);
 }
 
 #endif
