@@ -348,8 +348,13 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // head, a Fox's ear), where the nearest tip is the ear; and a pose that detects no nose tip matches an ear to
   // it, so the matched tip alone is not trusted either. Measured on the 80 remeshed poses of the shared sets:
   // sources more than 3% of the diagonal off 22 -> 17, mean error 0.047 -> 0.039 (snapping to the nearest tip
-  // within 2 tip_snap before). Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose
-  // tip was tried: as many poses got worse as better.
+  // within 2 tip_snap before). Any other pose tip competes too when its shape is clearly nearer (20% lower cost)
+  // than the vertex found so far: when the pose's tips are matched wrongly (a lion turning its head: the
+  // reference's nose matched to a pose tip 0.16 of the diagonal away), the trilateration fits the wrong place as
+  // well, and the true nose is a far tip (its cost 0.23 against 0.55 on the lion's pose 4 of the benchmark's seed
+  // 4). Over seeds 1-5, only the lion changes: sources more than 3% off on seed 2 13 -> 12 of 80, invariance on
+  // seeds 2 and 4 0.0098 -> 0.0066 and 0.0187 -> 0.0141. Snapping a source that is not on a tip (the cat's nose)
+  // to any better-shaped pose tip was tried: as many poses got worse as better.
   int ref_tip = -1;
   double ref_tip_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < rt.vertex.size(); ++i)
@@ -360,9 +365,11 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
       if (ri == ref_tip) matched = pj;
     int tip = -1;
     double best_cost = cost;
+    const double found_cost = cost;
     for (size_t j = 0; j < pt.vertex.size(); ++j) {
-      if (!(pt.distance[j][vertex] < o.head_radius * pscale) && static_cast<int>(j) != matched) continue;
+      const bool near = pt.distance[j][vertex] < o.head_radius * pscale || static_cast<int>(j) == matched;
       const double c = shape_cost(pt.shape[j], source_shape);
+      if (!near && !(c < kClearlyBetter * found_cost)) continue;
       if (c < best_cost) best_cost = c, tip = static_cast<int>(j);
     }
     if (tip >= 0) vertex = pt.vertex[tip], shape = pt.shape[tip];

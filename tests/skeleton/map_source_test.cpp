@@ -119,7 +119,9 @@ TEST(MapSource, CatNoseOnRemeshedPoses) {
 // The benchmark's seed-1 triangulations (edge lengths x the base for each pose) of a reference and one pose where
 // the trilateration's best fit is on the wrong side of the head: the cheburashka's pose 2 (the back of its round
 // head, 0.237 of the diagonal off) and the lion's pose 1 (0.143 off). The candidates that fit nearly as well are
-// scored by shape too, and the nose's is clearly nearer: measured 0.002 and 0.001.
+// scored by shape too, and the nose's is clearly nearer: measured 0.002 and 0.001. (Since any pose tip of a
+// clearly nearer shape also competes, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly below, the lion's nose is
+// found without the candidates as well: 0.013.)
 TEST(MapSource, SourceOnTheRightSideOfTheHeadOnRemeshedPoses) {
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
@@ -151,6 +153,30 @@ TEST(MapSource, SourceOnTheRightSideOfTheHeadOnRemeshedPoses) {
                 c.pose, now, before);
     EXPECT_LT(now, 0.03) << c.name;
   }
+}
+
+TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
+  // The lion's pose 4 on the benchmark's seed-4 triangulations (edge lengths 1.075726 and 0.905378 times the
+  // base): the reference's nose tip is matched to a pose tip 0.16 of the diagonal from the nose, and the
+  // trilateration fits that place too. The true nose is a pose tip far from it whose shape is clearly nearer
+  // the source's (cost 0.23 against 0.55). The source was 0.161 of the diagonal off when only the tips near the
+  // trilaterated vertex and the matched one competed.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
+  auto remeshed = [&](size_t k, double factor) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length =
+        factor * 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * d.poses[0].num_faces()));
+    return isotropic_remesh(d.poses[k], o);
+  };
+  const Mesh ref = remeshed(0, 1.075726), pose = remeshed(4, 0.905378);
+  const int source = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+  const int ref_source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(source).transpose());
+  const SourceMatch m = map_source(pose_geometry(ref), ref_source, pose_geometry(pose));
+  const double error = (pose.V().row(m.vertex) - d.poses[4].V().row(source)).norm() / d.poses[4].bbox_diagonal();
+  std::printf("lion pose 4 (benchmark seed 4): source %.3f of the diagonal off\n", error);
+  EXPECT_LT(error, 0.03);
 }
 #endif
 
