@@ -341,35 +341,30 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     if (!(best.cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
     vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
   }
-  // A source on a tip (the usual nose) may snap to a pose tip: tips are the best-localised points of a shape. The
-  // candidates are the pose tips within head_radius of the trilaterated vertex and the pose tip matched to the
-  // source's tip; the trilaterated vertex itself stays in the running, and the one whose shape (descriptor and
-  // bulk) is nearest the source's wins. The trilateration can stop between a nose and an ear (a wolf raising its
-  // head, a Fox's ear), where the nearest tip is the ear; and a pose that detects no nose tip matches an ear to
-  // it, so the matched tip alone is not trusted either. Measured on the 80 remeshed poses of the shared sets:
-  // sources more than 3% of the diagonal off 22 -> 17, mean error 0.047 -> 0.039 (snapping to the nearest tip
-  // within 2 tip_snap before). Any other pose tip competes too when its shape is clearly nearer (20% lower cost)
-  // than the vertex found so far: when the pose's tips are matched wrongly (a lion turning its head: the
+  // A source on a tip (the usual nose) snaps to a pose tip: tips are the best-localised points of a shape. Every
+  // pose tip competes, and the one whose shape (descriptor and bulk) is nearest the source's wins unless its cost
+  // is clearly higher (by a quarter, the reciprocal of kClearlyBetter) than the vertex found so far, which then
+  // stays. The trilateration can stop between a nose and an ear (a wolf raising its head, a Fox's ear), where the
+  // nearest tip is the ear; a pose that detects no nose tip matches an ear to it, so the matched tip alone is not
+  // trusted either (measured on the 80 remeshed poses of the shared sets: sources more than 3% of the diagonal off
+  // 22 -> 17, mean error 0.047 -> 0.039, with the tips near the trilaterated vertex and the matched one, the
+  // vertex kept unless a tip was nearer). When the pose's tips are matched wrongly (a lion turning its head: the
   // reference's nose matched to a pose tip 0.16 of the diagonal away), the trilateration fits the wrong place as
-  // well, and the true nose is a far tip (its cost 0.23 against 0.55 on the lion's pose 4 of the benchmark's seed
-  // 4). Over seeds 1-5, only the lion changes: sources more than 3% off on seed 2 13 -> 12 of 80, invariance on
-  // seeds 2 and 4 0.0098 -> 0.0066 and 0.0187 -> 0.0141. Snapping a source that is not on a tip (the cat's nose)
-  // to any better-shaped pose tip was tried: as many poses got worse as better.
+  // well, and the true nose is a far tip: on the lion's poses 4 and 5 of the benchmark's seed 4 its cost was 0.23
+  // and 0.26 against 0.55 and 0.22 at the vertex found. Far tips and the quarter's margin, over seeds 1-5: sources
+  // more than 3% off 6 -> 6 (seed 1) and 13 -> 12 (seed 2) of 80, the lion's on seeds 4 and 5 2 -> 0 and 2 -> 1 of
+  // 5; wrong sides 0 / 0 / 0 / 2 / 2 -> 0 on every seed; mean invariance of the ten sets 0.0083 -> 0.0079 over the
+  // five seeds. Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose tip was tried: as
+  // many poses got worse as better.
   int ref_tip = -1;
   double ref_tip_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < rt.vertex.size(); ++i)
     if (ds[rt.vertex[i]] < ref_tip_d) ref_tip_d = ds[rt.vertex[i]], ref_tip = static_cast<int>(i);
   if (ref_tip >= 0 && ref_tip_d <= o.tip_snap * scale) {
-    int matched = -1;
-    for (const auto& [ri, pj] : pairs)
-      if (ri == ref_tip) matched = pj;
     int tip = -1;
-    double best_cost = cost;
-    const double found_cost = cost;
+    double best_cost = cost / kClearlyBetter;
     for (size_t j = 0; j < pt.vertex.size(); ++j) {
-      const bool near = pt.distance[j][vertex] < o.head_radius * pscale || static_cast<int>(j) == matched;
       const double c = shape_cost(pt.shape[j], source_shape);
-      if (!near && !(c < kClearlyBetter * found_cost)) continue;
       if (c < best_cost) best_cost = c, tip = static_cast<int>(j);
     }
     if (tip >= 0) vertex = pt.vertex[tip], shape = pt.shape[tip];

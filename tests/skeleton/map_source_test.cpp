@@ -119,9 +119,9 @@ TEST(MapSource, CatNoseOnRemeshedPoses) {
 // The benchmark's seed-1 triangulations (edge lengths x the base for each pose) of a reference and one pose where
 // the trilateration's best fit is on the wrong side of the head: the cheburashka's pose 2 (the back of its round
 // head, 0.237 of the diagonal off) and the lion's pose 1 (0.143 off). The candidates that fit nearly as well are
-// scored by shape too, and the nose's is clearly nearer: measured 0.002 and 0.001. (Since any pose tip of a
-// clearly nearer shape also competes, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly below, the lion's nose is
-// found without the candidates as well: 0.013.)
+// scored by shape too, and the nose's is clearly nearer: measured 0.002 and 0.001. (Since every pose tip
+// competes in the tip snap, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly below, the lion's source lands on its
+// nose tip, 0.013 off, with or without the candidates.)
 TEST(MapSource, SourceOnTheRightSideOfTheHeadOnRemeshedPoses) {
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
@@ -156,11 +156,12 @@ TEST(MapSource, SourceOnTheRightSideOfTheHeadOnRemeshedPoses) {
 }
 
 TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
-  // The lion's pose 4 on the benchmark's seed-4 triangulations (edge lengths 1.075726 and 0.905378 times the
-  // base): the reference's nose tip is matched to a pose tip 0.16 of the diagonal from the nose, and the
-  // trilateration fits that place too. The true nose is a pose tip far from it whose shape is clearly nearer
-  // the source's (cost 0.23 against 0.55). The source was 0.161 of the diagonal off when only the tips near the
-  // trilaterated vertex and the matched one competed.
+  // The lion's poses 4 and 5 on the benchmark's seed-4 triangulations (edge lengths 1.075726 for the reference,
+  // 0.905378 and 0.953511 for the poses, times the base): the reference's nose tip is matched to a pose tip 0.16 of
+  // the diagonal from the nose, and the trilateration fits that place too. The true nose is a pose tip far from it
+  // whose shape cost is 0.23 against 0.55 (pose 4) and 0.26 against 0.22 (pose 5: within a quarter, and a tip).
+  // The sources were 0.161 and 0.158 of the diagonal off when only the tips near the trilaterated vertex and the
+  // matched one competed, and only when their shape was nearer than the vertex's.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
@@ -170,13 +171,17 @@ TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
         factor * 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * d.poses[0].num_faces()));
     return isotropic_remesh(d.poses[k], o);
   };
-  const Mesh ref = remeshed(0, 1.075726), pose = remeshed(4, 0.905378);
+  const Mesh ref = remeshed(0, 1.075726);
+  const PoseGeometry gr = pose_geometry(ref);
   const int source = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
   const int ref_source = ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(source).transpose());
-  const SourceMatch m = map_source(pose_geometry(ref), ref_source, pose_geometry(pose));
-  const double error = (pose.V().row(m.vertex) - d.poses[4].V().row(source)).norm() / d.poses[4].bbox_diagonal();
-  std::printf("lion pose 4 (benchmark seed 4): source %.3f of the diagonal off\n", error);
-  EXPECT_LT(error, 0.03);
+  for (const auto& [k, factor] : {std::pair<size_t, double>{4, 0.905378}, {5, 0.953511}}) {
+    const Mesh pose = remeshed(k, factor);
+    const SourceMatch m = map_source(gr, ref_source, pose_geometry(pose));
+    const double error = (pose.V().row(m.vertex) - d.poses[k].V().row(source)).norm() / d.poses[k].bbox_diagonal();
+    std::printf("lion pose %zu (benchmark seed 4): source %.3f of the diagonal off\n", k, error);
+    EXPECT_LT(error, 0.03) << "pose " << k;
+  }
 }
 #endif
 
