@@ -11,9 +11,9 @@
 //                best reproduce the reference source's (trimmed least squares); a vertex elsewhere that fits
 //                nearly as well (candidate_fit_ratio) and whose descriptor and bulk are clearly nearer the
 //                source's replaces it; refined within refine_radius to the sampled vertex whose descriptor and
-//                bulk are nearest the source's; a source on a tip (the
-//                nose) then snaps to the pose tip (within head_radius of that vertex, or matched to the source's
-//                tip) whose descriptor and bulk are nearer the source's than the vertex's own.
+//                bulk are nearest the source's; a source on a tip (the nose) then snaps to the pose tip whose
+//                descriptor and bulk are nearest the source's, unless that tip's shape cost is a quarter higher
+//                than the vertex's own.
 // The match quality is the relative descriptor error |D_k(x) - D_0(s)| / |D_0(s)|.
 #pragma once
 
