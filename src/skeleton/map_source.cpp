@@ -384,14 +384,35 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   const int n = static_cast<int>(t.vertex.size());
   // Mirror twins have near-equal distance descriptors and near-equal bulk; a cow's nose and chin have
   // descriptors 4.6% apart but 35% different bulk.
+  auto twins = [&](int i, int j) {
+    return relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
+           std::abs(std::log(t.shape[i].bulk / t.shape[j].bulk)) < o.pair_bulk_tolerance;
+  };
   std::vector<int> unpaired;
   for (int i = 0; i < n; ++i) {
     bool paired = false;
     for (int j = 0; j < n; ++j)
-      if (j != i && relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
-          std::abs(std::log(t.shape[i].bulk / t.shape[j].bulk)) < o.pair_bulk_tolerance)
-        paired = true;
+      if (j != i && twins(i, j)) paired = true;
     if (!paired) unpaired.push_back(i);
+  }
+  // With one tip left unpaired, a tip on the midline may have been taken for a twin: it can come within the
+  // tolerance of a pair's members without being either's nearest (a remeshed wolf's nose, 0.043-0.044 from its
+  // ears, which are 0.002 apart; the tail, the only unpaired tip, became the source on the benchmark's seed 5).
+  // Twins are then also each other's nearest tips by descriptor.
+  if (unpaired.size() == 1) {
+    std::vector<int> nearest(n, -1);
+    for (int i = 0; i < n; ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const double e = relative_error(t.shape[i].descriptor, t.shape[j].descriptor);
+        if (e < best) best = e, nearest[i] = j;
+      }
+    }
+    std::vector<int> strict;
+    for (int i = 0; i < n; ++i)
+      if (!(nearest[i] >= 0 && nearest[nearest[i]] == i && twins(i, nearest[i]))) strict.push_back(i);
+    if (strict.size() >= 2) unpaired = strict;
   }
   if (unpaired.empty())
     return {t.vertex[0], "every tip has a mirror twin; took the tip of highest centricity (vertex " +

@@ -183,6 +183,28 @@ TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
     EXPECT_LT(error, 0.03) << "pose " << k;
   }
 }
+
+TEST(MapSource, AutomaticSourceIsTheWolfsNoseOnItsRemeshedReference) {
+  // The benchmark's seed-5 triangulation of the wolf's reference (edge length 1.019027 times the base). Its nose
+  // tip's descriptor is 0.043-0.044 from its ears' (which are 0.002 apart), within the twins' tolerance (0.06):
+  // taken for a twin, it left the tail as the only unpaired tip, and the tail became the source (0.78 of the
+  // diagonal from the nose). Twins are each other's nearest tips, so the nose is unpaired.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/wolf-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"wolf"})[0];
+  const Mesh& given = d.poses[0];
+  const int faces = d.remesh_faces > 0 ? d.remesh_faces : given.num_faces();
+  IsotropicRemeshOptions o;
+  o.target_edge_length = 1.019027 * 1.08 * std::sqrt(4.0 * given.area() / (std::sqrt(3.0) * faces));
+  const Mesh m = isotropic_remesh(given, o);
+  const AutoSource a = choose_source(pose_geometry(m));
+  int nose = 0;
+  given.V().col(2).maxCoeff(&nose);
+  const double err = (m.V().row(a.vertex) - given.V().row(nose)).norm() / given.bbox_diagonal();
+  std::printf("wolf remeshed (benchmark seed 5): automatic source %.3f of the diagonal from the nose (%s)\n", err,
+              a.reason.c_str());
+  EXPECT_LT(err, 0.05) << a.reason;
+}
 #endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
