@@ -130,7 +130,8 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
 // Hand-written: a small quadratic assignment, which no available library solves.
 constexpr int kMaxTips = 9;
 
-// A shape cost this much lower than the current vertex's moves the source (see the refinement below).
+// A shape cost this much lower than the current vertex's moves the source (see the refinement below); in the tip
+// snap, a tip wins unless its cost is this much higher (its reciprocal).
 constexpr double kClearlyBetter = 0.8;
 
 std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, const Tips& pt, double pose_area) {
@@ -356,11 +357,9 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // 5; wrong sides 0 / 0 / 0 / 2 / 2 -> 0 on every seed; mean invariance of the ten sets 0.0083 -> 0.0079 over the
   // five seeds. Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose tip was tried: as
   // many poses got worse as better.
-  int ref_tip = -1;
-  double ref_tip_d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < rt.vertex.size(); ++i)
-    if (ds[rt.vertex[i]] < ref_tip_d) ref_tip_d = ds[rt.vertex[i]], ref_tip = static_cast<int>(i);
-  if (ref_tip >= 0 && ref_tip_d <= o.tip_snap * scale) {
+  double ref_tip_d = std::numeric_limits<double>::infinity();  // the source's distance to the nearest reference tip
+  for (int v : rt.vertex) ref_tip_d = std::min(ref_tip_d, ds[v]);
+  if (ref_tip_d <= o.tip_snap * scale) {
     int tip = -1;
     double best_cost = cost / kClearlyBetter;
     for (size_t j = 0; j < pt.vertex.size(); ++j) {
