@@ -182,6 +182,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
+  if (!(articulation_tip_window > 0.0 && articulation_tip_window <= 1.0))
+    return fail("articulation_tip_window must be in (0, 1]");
   if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
   if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
     return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
@@ -557,14 +559,16 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (!change.empty())
         D[t] = change[std::min(options.curvature_outlier_poses, std::max(0, static_cast<int>(change.size()) - 2))];
     }
-    // Articulation change at t: windows of articulation_window local radii before and after t.
+    // Articulation change at t: windows of articulation_window local radii before and after t; on a limb, the
+    // window after t (towards the tip) may be as short as articulation_tip_window of that.
     auto centre = [&](int k, int u) { return corr[b][u].curve[k]->center; };
+    const double after_fraction = limb[b] ? options.articulation_tip_window : 1.0;
     for (int t = 0; t < T; ++t) {
       const double w = options.articulation_window * radius[t];
       int lo = t, hi = t;
       while (lo > 0 && arc[b][t] - arc[b][lo] < w) --lo;
       while (hi < T - 1 && arc[b][hi] - arc[b][t] < w) ++hi;
-      if (arc[b][t] - arc[b][lo] < w || arc[b][hi] - arc[b][t] < w) continue;
+      if (arc[b][t] - arc[b][lo] < w || arc[b][hi] - arc[b][t] < after_fraction * w) continue;
       const Eigen::Vector3d before0 = centre(R, t) - centre(R, lo), after0 = centre(R, hi) - centre(R, t);
       for (int k = 0; k < N; ++k) {
         if (k == R) continue;

@@ -288,6 +288,12 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   chain.joint_chain_reach = -0.01;
   EXPECT_FALSE(chain.is_valid(&why));
   EXPECT_NE(why.find("joint_chain_reach"), std::string::npos);
+  for (double w : {0.0, 1.5}) {  // in (0, 1]
+    ExtractOptions tip;
+    tip.articulation_tip_window = w;
+    EXPECT_FALSE(tip.is_valid(&why)) << w;
+    EXPECT_NE(why.find("articulation_tip_window"), std::string::npos);
+  }
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -341,6 +347,51 @@ TEST(ExtractSkeleton, MirrorTwinsCarryTheSameJointsOnCheburashka) {
   }
   EXPECT_EQ(tips, 6);
   for (const auto& [length, count] : chains) EXPECT_EQ(count % 2, 0) << count << " tip chain(s) of " << length << " joints";
+}
+
+TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
+  // The cheburashka's arms bend within two local radii of their hands, where the articulation change had no
+  // window towards the hand; D alone found a joint there on some triangulations and not on others. With the
+  // shorter window towards a limb's tip (ExtractOptions::articulation_tip_window) each arm gets it as given:
+  // shoulder and that joint, against the shoulder alone with full windows. Feet and ears keep one joint.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  std::vector<const Mesh*> poses;
+  for (const Mesh& m : d.poses) poses.push_back(&m);
+  // The joints between each tip and its junction (or the root).
+  auto chain_joints = [](const ExtractResult& r) {
+    std::map<int, int> out;
+    for (size_t j = 0; j < r.joints.size(); ++j) {
+      if (r.joints[j].kind != "tip") continue;
+      int n = 0;
+      for (int x = r.joints[j].parent; x >= 0 && r.joints[x].kind == "joint"; x = r.joints[x].parent) ++n;
+      out[static_cast<int>(j)] = n;
+    }
+    return out;
+  };
+  // The hands: the tips nearest the truth's arm ends (joints 10 and 12 of its TGF file).
+  auto is_hand = [&](const ExtractResult& r, int tip) {
+    const Eigen::RowVector3d p = r.positions[0].row(tip);
+    return (d.truth[0].joints.row(9) - p).norm() < 0.1 * d.poses[0].bbox_diagonal() ||
+           (d.truth[0].joints.row(11) - p).norm() < 0.1 * d.poses[0].bbox_diagonal();
+  };
+  const ExtractResult now = extract_skeleton(poses, d.source_vertex);
+  ExtractOptions full;
+  full.articulation_tip_window = 1.0;
+  const ExtractResult before = extract_skeleton(poses, d.source_vertex, full);
+  int hands = 0;
+  for (const auto& [tip, n] : chain_joints(now)) {
+    if (is_hand(now, tip)) {
+      ++hands;
+      EXPECT_EQ(n, 2) << "hand tip " << tip;
+    } else {
+      EXPECT_EQ(n, 1) << "tip " << tip;
+    }
+  }
+  EXPECT_EQ(hands, 2);
+  for (const auto& [tip, n] : chain_joints(before))
+    if (is_hand(before, tip)) EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows";
 }
 
 TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {

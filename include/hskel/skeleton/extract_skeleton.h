@@ -86,6 +86,18 @@ struct ExtractOptions {
   double suppression = 0.08;
   double joint_threshold = 0.3;
   double articulation_window = 2.0;
+  // On a limb (a leaf branch cut by limb sections) the window after an isocurve, towards the tip, may be as short
+  // as articulation_tip_window times articulation_window (1: full windows on both sides). A limb's last stretch
+  // is its cap (a hand, a paw), rigid, so a shorter stretch of it still gives its direction, and a joint that
+  // bends under two local radii from the cap was seen by D alone: a cheburashka's arm joint near its hand was
+  // found on some triangulations and not on others (D there changes with which of the hand's near-equal Poisson
+  // maxima is its extremity). The window before (towards the body) and the windows on inner branches, whose far
+  // end is a junction, are kept whole. Measured over the benchmark's seeds 1-3 (docs/benchmarks.md, thirteenth
+  // session), 1 -> 0.75: mean triangulation invariance of the ten real sets 0.0075 -> 0.0073 (cheburashka
+  // 0.0136 -> 0.0119, cat 0.0095 -> 0.0091, Fox 0.0083 -> 0.0081; no set worse), CD-J2J to the truth
+  // cheburashka 0.0647 -> 0.0572 as given, the rest within 0.0008. 0.75 on inner branches too: Fox 0.0089,
+  // lion 0.0090; 0.6: lion 0.0111.
+  double articulation_tip_window = 0.75;
   double articulation_scale_degrees = 60.0;
   // A joint found at a maximum of S is then placed where its branch bends: within +-joint_kink_reach (arc
   // length / sqrt(area)) of the maximum, at the isocurve that splits the centre path between its neighbouring
