@@ -599,6 +599,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     for (size_t t = 0; t < corr[b].size(); ++t)
       res.branch_profile[b].push_back({corr[b][t].value, arc[b][t], Dsm[b][t], Asm[b][t],
                                        score[b][t], corr[b][t].curve[R]->center});
+  std::vector<bool> is_leaf(NB, true);  // no branch leaves its far end
+  for (int b = 0; b < NB; ++b)
+    if (trees[R].branches[b].parent >= 0) is_leaf[trees[R].branches[b].parent] = false;
   std::vector<std::vector<int>> candidates(NB);  // uniform indices of joints per branch
   std::set<int> done_class;
   for (int b = 0; b < NB; ++b) {
@@ -649,14 +652,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                    " symmetric): D maxima at uniform levels" + found);
     if (options.branch_root_joints && trees[R].branches[b].parent >= 0)
       for (int m : members)
-        if (!corr[m].empty()) candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
+        if (!corr[m].empty() && is_leaf[m]) candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
   }
 
   // Junctions a short inner branch apart are one junction (a pelvis where the tail and the legs split off at
   // slightly different values of f): the short branch is collapsed into its parent's end.
-  std::vector<bool> is_leaf(NB, true), collapsed(NB, false);
-  for (int b = 0; b < NB; ++b)
-    if (trees[R].branches[b].parent >= 0) is_leaf[trees[R].branches[b].parent] = false;
+  std::vector<bool> collapsed(NB, false);
   for (int b = 0; b < NB; ++b) {
     const int p = trees[R].branches[b].parent;
     if (p < 0 || is_leaf[b] || corr[p].empty()) continue;

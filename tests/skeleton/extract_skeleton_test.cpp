@@ -622,7 +622,8 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // inside it as given and just outside it on remeshed poses, so one run had a spine joint and the other not. The
   // margins' edges are tapered now (ExtractOptions::end_margin_taper). Measured on these remeshings: 23 joints as
   // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, with the
-  // taper; 0.0102 with the fit held to per-curve levels; 0.0105 with D leaving out one pose's change.
+  // taper; 0.0102 with the fit held to per-curve levels; 0.0105 with D leaving out one pose's change; 0.0085
+  // after the thirteenth session's changes (articulation_tip_window, branch-root joints on leaf branches only).
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cat");
@@ -637,6 +638,22 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   const auto [same_count, apart] = run(ExtractOptions{}.end_margin_taper);
   EXPECT_TRUE(same_count);
   EXPECT_LT(apart, 0.0125);
+}
+
+TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {
+  // The cheburashka's body below its ears' junction is an inner branch. Its first isocurve, 0.037 of sqrt(area)
+  // past the junction, carried a branch-root joint, which the angle filter dropped as given (160.9 degrees) and
+  // kept on remeshed poses (156-157 degrees). Only leaf branches get one now (ExtractOptions::branch_root_joints).
+  // Measured on these remeshings: 18 joints as given and 20 remeshed, 0.0212 of the diagonal apart, with a
+  // branch-root joint on every branch; 18 and 18, 0.0164, now (the benchmark's seeds 1-3: 0.0106-0.0132).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(data, "cheburashka");
+  const BothRuns r = extract_both(s);
+  std::printf("cheburashka: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", r.given.joints.size(),
+              r.remeshed.joints.size(), r.apart);
+  EXPECT_EQ(r.given.joints.size(), r.remeshed.joints.size());
+  EXPECT_LT(r.apart, 0.018);
 }
 
 TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
@@ -702,7 +719,8 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // remeshings of the lion, with the largest change (0): 21 and 24 joints as given and remeshed, 0.0138 of the
   // diagonal apart; 21 and 23, 0.0113, without it. Since a chain's joints are placed together
   // (ExtractOptions::joint_chain_reach) 0.0121: here the remeshed tail has three joints against two as given, and
-  // three spread over the tail sit farther from two than three at the score's maxima.
+  // three spread over the tail sit farther from two than three at the score's maxima. With branch-root joints on
+  // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
@@ -717,7 +735,7 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // triangulation. Placed together where the whole tail is best cut into straight stretches
   // (ExtractOptions::joint_chain_reach), its joints agree. On the benchmark's seed-3 triangulations (edge lengths
   // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
-  // joint_kink_reach, 0.0092 now.
+  // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];

@@ -116,8 +116,17 @@ struct ExtractOptions {
   // unchanged). 0.04 (with 0.04 for single joints too): lion 0.0106; 0.08: lion 0.0090 but horse-16 0.0048.
   // 0: a chain's joints stay at their maxima.
   double joint_chain_reach = 0.06;
-  // Every branch leaving a junction gets a joint at its first corresponding isocurve (a hip, a shoulder);
-  // the angle filter drops it where the branch goes straight on (the spine past the shoulders).
+  // Every leaf branch (a limb) leaving a junction gets a joint at its first corresponding isocurve (a hip, a
+  // shoulder); the angle filter drops it where the limb goes straight on. An inner branch (a spine, a neck) gets
+  // none: its first isocurve lies just past its junction, which is a joint already, and a joint there made the
+  // angle filter decide on a bone a fraction of the body's radius long (measured: the cheburashka's chest, 0.037 of
+  // sqrt(area) past its junction against a body radius of 0.25, smallest angle 160.9 degrees as given and 156.5-157.2
+  // on remeshings, so dropped on one and kept on the others, 0.037-0.055 of the diagonal from any joint of the other
+  // run). Measured over the benchmark's seeds 1-3 (docs/benchmarks.md, thirteenth session), every branch -> leaf
+  // branches only: mean triangulation invariance of the ten real sets 0.0073 -> 0.0069 (lion 0.0087 -> 0.0075, cat
+  // 0.0091 -> 0.0084, horse-gallop 0.0044 -> 0.0039, cheburashka 0.0119 -> 0.0110; cow 0.0071 -> 0.0072, Fox
+  // 0.0081 -> 0.0082), on the held-out seeds 4 and 5 0.0079 -> 0.0074; CD-J2J to the truth within 0.0005 but for
+  // the cheburashka's remeshed runs on seeds 4 and 5 (0.0582 -> 0.0606).
   bool branch_root_joints = true;
   // An inner branch shorter than junction_merge times the body's radius there (the local radius of the parent
   // branch's last isocurve) is collapsed: its junctions are one joint. Its length is measured along its axis,
