@@ -16,6 +16,7 @@
 #include "hskel/reeb/level_sets.h"
 #include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/limb_sections.h"
+#include "hskel/skeleton/correct_source_side.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
 #include "hskel/skeleton/pose_geometry.h"
@@ -299,7 +300,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     return k == R ? ref_ext.from_source : matched[k].from_source;
   };
   res.f.resize(N);
-  std::vector<int> swaps(N, 0), separated(N, 0);
+  std::vector<int> swaps(N, 0), separated(N, 0), moved_source(N, -1);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
@@ -315,6 +316,20 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     } else {
       matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
                                      options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+      if (pr.source_method == "descriptor") {
+        // The mapped source may sit at its twin place on the symmetry plane (the back of a round head): its reading
+        // of the matched mirror pairs tells (correct_source_side.h).
+        const SourceSide side = correct_source_side(ref_ext, geo[k], pr.source_vertex, matched[k], [&](int v) {
+          return mapper.refine(geo[k], v).vertex;
+        });
+        if (side.moved) {
+          moved_source[k] = pr.source_vertex;
+          pr.source_vertex = side.vertex;
+          pr.source_method = "descriptor, other side";
+          matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
+                                         options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+        }
+      }
       pr.extremity_vertices = matched[k].vertices;
       pr.extremity_mismatch = matched[k].max_mismatch;
       swaps[k] = matched[k].mirror_swaps;
@@ -325,6 +340,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic);
   });
   for (int k = 0; k < N; ++k) {
+    if (moved_source[k] >= 0)
+      reporter.warn(pose_name(k) + ": the mapped source (vertex " + std::to_string(moved_source[k]) +
+                    ") saw the mirror pairs of extremities the other way round from the reference's; moved to vertex " +
+                    std::to_string(res.poses[k].source_vertex) + " on the reference's side");
     if (swaps[k] > 0) reporter.debug(pose_name(k) + ": " + std::to_string(swaps[k]) + " mirror pair(s) swapped");
     if (separated[k] > 0)
       reporter.warn(pose_name(k) + ": " + std::to_string(separated[k]) +

@@ -181,6 +181,25 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
   return pairs;
 }
 
+// The local refinement of a mapped source by shape, in place (SourceMapper::map's last step before the tip snap).
+void refine_by_shape(const PoseGeometry& pose, const PointShape& source_shape, const MapSourceOptions& o,
+                     int& vertex, PointShape& shape, Eigen::VectorXd& dist, double& cost) {
+  const Mesh& pm = *pose.mesh;
+  double radius = o.refine_radius * std::sqrt(pose.area);
+  for (int round = 0; round < 2 && o.refine_samples > 0; ++round, radius /= 3.0) {
+    std::vector<int> ball;
+    for (int x = 0; x < pm.num_vertices(); ++x)
+      if (dist[x] < radius && x != vertex) ball.push_back(x);
+    // The vertex itself is the first sample.
+    ShapeSample best = best_shape_sample(pose, ball, vertex, o.refine_samples - 1, 0.0, source_shape, o);
+    // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
+    // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
+    // samba sources 0.01 -> 0.03 off).
+    if (!(best.cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
+    vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
+  }
+}
+
 }  // namespace
 
 bool MapSourceOptions::is_valid(std::string* why) const {
@@ -230,22 +249,28 @@ SourceMapper::SourceMapper(const PoseGeometry& ref, int source, const MapSourceO
   ref_ = r;
 }
 
+// The reference's side is computed on first use (a set whose poses all share the reference's connectivity never
+// needs it) and once for all poses; map() may be called from several threads.
+const SourceMapper::Reference& SourceMapper::reference() const {
+  std::call_once(ref_->computed, [&] {
+    Reference& r = *ref_;
+    const PoseGeometry& ref = *r.geometry;
+    r.tips = compute_tips(ref, r.options);
+    r.ds = ref.geodesic->distance({r.source});
+    r.shape = point_shape(ref, r.ds, r.options);
+  });
+  return *ref_;
+}
+
 SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   const PoseGeometry& ref = *ref_->geometry;
   const int source = ref_->source;
   const MapSourceOptions& o = ref_->options;
   if (same_connectivity(*ref.mesh, *pose.mesh)) return {source, 0.0, "identical-connectivity"};
-  // The reference's side is computed on first use (a set whose poses all share the reference's connectivity
-  // never needs it) and once for all poses; map() may be called from several threads.
-  std::call_once(ref_->computed, [&] {
-    Reference& r = *ref_;
-    r.tips = compute_tips(ref, o);
-    r.ds = ref.geodesic->distance({source});
-    r.shape = point_shape(ref, r.ds, o);
-  });
-  const Tips& rt = ref_->tips;
-  const Eigen::VectorXd& ds = ref_->ds;
-  const PointShape& source_shape = ref_->shape;
+  const Reference& computed = reference();
+  const Tips& rt = computed.tips;
+  const Eigen::VectorXd& ds = computed.ds;
+  const PointShape& source_shape = computed.shape;
   const Tips pt = compute_tips(pose, o);
   if (pt.vertex.empty() || rt.vertex.empty()) throw InvalidInput("map_source: a pose has no protrusion tip");
 
@@ -328,20 +353,8 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // Local refinement by shape: the trilateration's distances change with the pose (a bent neck shortens the
   // head's geodesics to the hands), so the source lands a few local radii off. Within refine_radius of it,
   // refine_samples vertices spread by farthest-point sampling are scored by their shape (descriptor and bulk)
-  // against the source's, then again within a third of the radius around the best.
-  double radius = o.refine_radius * pscale;
-  for (int round = 0; round < 2 && o.refine_samples > 0; ++round, radius /= 3.0) {
-    std::vector<int> ball;
-    for (int x = 0; x < pm.num_vertices(); ++x)
-      if (dist[x] < radius && x != vertex) ball.push_back(x);
-    // The vertex itself is the first sample.
-    ShapeSample best = best_shape_sample(pose, ball, vertex, o.refine_samples - 1, 0.0, source_shape, o);
-    // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
-    // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
-    // samba sources 0.01 -> 0.03 off).
-    if (!(best.cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
-    vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
-  }
+  // against the source's, then again within a third of the radius around the best (refine_by_shape).
+  refine_by_shape(pose, source_shape, o, vertex, shape, dist, cost);
   // A source on a tip (the usual nose) snaps to a pose tip: tips are the best-localised points of a shape. Every
   // pose tip competes, and the one whose shape (descriptor and bulk) is nearest the source's wins unless its cost
   // is clearly higher (by a quarter, the reciprocal of kClearlyBetter) than the vertex found so far, which then
@@ -368,6 +381,18 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     }
     if (tip >= 0) vertex = pt.vertex[tip], shape = pt.shape[tip];
   }
+  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
+}
+
+SourceMatch SourceMapper::refine(const PoseGeometry& pose, int vertex) const {
+  const MapSourceOptions& o = ref_->options;
+  if (vertex < 0 || vertex >= pose.mesh->num_vertices())
+    throw InvalidInput("SourceMapper::refine: vertex " + std::to_string(vertex) + " is out of range");
+  const PointShape& source_shape = reference().shape;
+  Eigen::VectorXd dist = pose.geodesic->distance({vertex});
+  PointShape shape = point_shape(pose, dist, o);
+  double cost = shape_cost(shape, source_shape);
+  refine_by_shape(pose, source_shape, o, vertex, shape, dist, cost);
   return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
 }
 

@@ -390,8 +390,11 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
     }
   }
   EXPECT_EQ(hands, 2);
-  for (const auto& [tip, n] : chain_joints(before))
-    if (is_hand(before, tip)) EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows";
+  for (const auto& [tip, n] : chain_joints(before)) {
+    if (is_hand(before, tip)) {
+      EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows";
+    }
+  }
 }
 
 TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
@@ -695,6 +698,39 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
     const int found = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].extremity_vertices[e]).transpose());
     EXPECT_LT((d.poses[2].V().row(found) - d.poses[2].V().row(point)).norm(), 0.05 * diag)
         << "extremity " << e << " of pose 2 is on another limb";
+  }
+}
+
+TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
+  // The benchmark's seed-3 triangulations of the cheburashka's poses 0, 4 and 7 (edge lengths 1.057579, 0.918297 and
+  // 0.967128 times the base). The face source of poses 4 and 7 mapped to the back of the round head, 0.24 and 0.25
+  // of the diagonal off: the descriptors and the trilateration are about the same there. From the back, every
+  // matched pair of extremities is seen with the other orientation, so the source moves to the face
+  // (correct_source_side.h).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  const std::vector<size_t> picked{0, 4, 7};
+  const std::vector<double> factor{1.057579, 0.918297, 0.967128};
+  std::vector<Mesh> remeshed;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    const Mesh& m = d.poses[picked[i]];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
+    remeshed.push_back(isotropic_remesh(m, o));
+  }
+  const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1], &remeshed[2]};
+  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  ExtractOptions o;
+  o.refine = false;
+  const ExtractResult r = extract_skeleton(poses, source, o);
+  for (size_t i = 1; i < picked.size(); ++i) {
+    const Mesh& given = d.poses[picked[i]];
+    const Eigen::RowVector3d found = remeshed[i].V().row(r.poses[i].source_vertex);
+    const double error = (found - given.V().row(d.source_vertex)).norm() / given.bbox_diagonal();
+    std::printf("cheburashka seed-3 pose %zu: source %.4f of the diagonal from the face (%s)\n", picked[i], error,
+                r.poses[i].source_method.c_str());
+    EXPECT_LT(error, 0.05) << "pose " << picked[i];
   }
 }
 

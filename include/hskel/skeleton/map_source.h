@@ -56,9 +56,13 @@ class SourceMapper {
  public:
   SourceMapper(const PoseGeometry& reference, int source, const MapSourceOptions& options = {});
   SourceMatch map(const PoseGeometry& pose) const;
+  // map()'s local refinement by shape alone, from `vertex` (a source placed by other means). Throws InvalidInput
+  // for a vertex out of range.
+  SourceMatch refine(const PoseGeometry& pose, int vertex) const;
 
  private:
   struct Reference;
+  const Reference& reference() const;  // computed on first use, once for every pose
   std::shared_ptr<Reference> ref_;
 };
 
