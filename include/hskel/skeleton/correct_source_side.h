@@ -8,9 +8,9 @@
 // source (match_extremities.h) flips from the front of a head to its back, since the outward normal does. Once the
 // pose's extremities are matched (their left and right decided by the other landmarks and the cross distances, not
 // by the source alone), the source's own reading of the reference's mirror pairs and alike pairs is a vote on its
-// side. Measured on the benchmark's triangulations of the ten shared sets, seeds 1-5: sources moved on the
-// cheburashka only (3 poses on seed 3, 0.24-0.25 of the diagonal off before, 0.008-0.11 after; see
-// docs/benchmarks.md, thirteenth session).
+// side. Measured on the benchmark's triangulations of the ten shared sets, seeds 1-5 (80 remeshed poses each):
+// sources moved on the cheburashka only, 3 poses on seed 3 (0.24-0.25 of the diagonal off before, 0.008-0.11
+// after) and one on each of seeds 2, 4 and 5 (docs/benchmarks.md, thirteenth session).
 #pragma once
 
 #include <functional>
