@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numeric>
 
 #include "hskel/core/error.h"
 #include "hskel/eval/shared_datasets.h"
@@ -491,6 +492,21 @@ std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
   return out;
 }
 
+// Poses `picked` of d remeshed as the benchmark remeshes them (run_benchmark.cpp), with their edge-length factors
+// (the benchmark's seed gives one per pose): a target edge of factor x 1.08 x the equilateral edge for the pose's
+// face count.
+std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std::vector<size_t>& picked,
+                                            const std::vector<double>& factor) {
+  std::vector<Mesh> out;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    const Mesh& m = d.poses[picked[i]];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
+    out.push_back(isotropic_remesh(m, o));
+  }
+  return out;
+}
+
 // A shared set as given and with its poses remeshed (remesh_each), with the source on both.
 struct GivenAndRemeshed {
   BenchmarkDataset d;
@@ -587,13 +603,7 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
                                 {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true}};
   for (const Case& c : cases) {
     const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
-    std::vector<Mesh> remeshed;
-    for (size_t i = 0; i < c.picked.size(); ++i) {
-      const Mesh& m = d.poses[c.picked[i]];
-      IsotropicRemeshOptions o;
-      o.target_edge_length = c.factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
-      remeshed.push_back(isotropic_remesh(m, o));
-    }
+    const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, c.picked, c.factor);
     std::vector<const Mesh*> poses;
     for (const Mesh& m : remeshed) poses.push_back(&m);
     int source = -1;
@@ -648,7 +658,8 @@ TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) 
   // past the junction, carried a branch-root joint, which the angle filter dropped as given (160.9 degrees) and
   // kept on remeshed poses (156-157 degrees). Only leaf branches get one now (ExtractOptions::branch_root_joints).
   // Measured on these remeshings: 18 joints as given and 20 remeshed, 0.0212 of the diagonal apart, with a
-  // branch-root joint on every branch; 18 and 18, 0.0164, now (the benchmark's seeds 1-3: 0.0106-0.0132).
+  // branch-root joint on every branch; 18 and 18, 0.0164, without it; 0.0157 with the source's side checked too
+  // (correct_source_side.h). The benchmark's seeds 1-3: 0.0082-0.0111.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cheburashka");
@@ -671,13 +682,7 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
   const std::vector<size_t> picked{0, 2};
   const std::vector<double> factor{1.057579, 0.942782};
-  std::vector<Mesh> remeshed;
-  for (size_t i = 0; i < picked.size(); ++i) {
-    const Mesh& m = d.poses[picked[i]];
-    IsotropicRemeshOptions o;
-    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
-    remeshed.push_back(isotropic_remesh(m, o));
-  }
+  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, picked, factor);
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
@@ -706,19 +711,14 @@ TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
   // 0.967128 times the base). The face source of poses 4 and 7 mapped to the back of the round head, 0.24 and 0.25
   // of the diagonal off: the descriptors and the trilateration are about the same there. From the back, every
   // matched pair of extremities is seen with the other orientation, so the source moves to the face
-  // (correct_source_side.h).
+  // (correct_source_side.h), then is refined by shape: 0.0115 and 0.0071 of the diagonal from it (0.015 and 0.034
+  // before the refinement).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
   const std::vector<size_t> picked{0, 4, 7};
   const std::vector<double> factor{1.057579, 0.918297, 0.967128};
-  std::vector<Mesh> remeshed;
-  for (size_t i = 0; i < picked.size(); ++i) {
-    const Mesh& m = d.poses[picked[i]];
-    IsotropicRemeshOptions o;
-    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
-    remeshed.push_back(isotropic_remesh(m, o));
-  }
+  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, picked, factor);
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1], &remeshed[2]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
@@ -777,13 +777,9 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
   const std::vector<double> factor{1.094976, 0.967511, 1.010851, 0.978233, 1.083071, 0.991862};
   ASSERT_EQ(d.poses.size(), factor.size());
-  std::vector<Mesh> remeshed;
-  for (size_t k = 0; k < d.poses.size(); ++k) {
-    const Mesh& m = d.poses[k];
-    IsotropicRemeshOptions o;
-    o.target_edge_length = factor[k] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
-    remeshed.push_back(isotropic_remesh(m, o));
-  }
+  std::vector<size_t> all(d.poses.size());
+  std::iota(all.begin(), all.end(), size_t{0});
+  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, all, factor);
   std::vector<const Mesh*> given, poses;
   for (const Mesh& m : d.poses) given.push_back(&m);
   for (const Mesh& m : remeshed) poses.push_back(&m);
