@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "hskel/core/error.h"
 
@@ -42,7 +41,10 @@ SourceSide correct_source_side(const ReferenceExtremities& reference, const Pose
   SourceSide out;
   out.vertex = pose_source;
   if (reference.mirror_pairs.empty() && reference.alike_pairs.empty()) return out;
-  out.vote = side_vote(reference, pose, match, pose.geodesic->distance({pose_source}));
+  // The matching measured the distances from the pose's source (match.from_source).
+  const bool have_source_distance = match.from_source.size() == pose.mesh->num_vertices();
+  out.vote = side_vote(reference, pose, match,
+                       have_source_distance ? match.from_source : pose.geodesic->distance({pose_source}));
   if (!(out.vote < -min_vote)) return out;
 
   // Trilateration against the matched extremities, whose sides are known now.
@@ -87,7 +89,8 @@ SourceSide correct_source_side(const ReferenceExtremities& reference, const Pose
       out.replacement_vote = va > min_vote ? va : v;
       if (refine) {
         const int y = refine(out.vertex);
-        const double vy = y == out.vertex ? out.replacement_vote : side_vote(reference, pose, match, pose.geodesic->distance({y}));
+        const double vy = y == out.vertex ? out.replacement_vote
+                                          : side_vote(reference, pose, match, pose.geodesic->distance({y}));
         if (vy > min_vote) out.vertex = y, out.replacement_vote = vy;
       }
       return out;

@@ -15,8 +15,8 @@
 #include "hskel/core/parallel_for.h"
 #include "hskel/reeb/level_sets.h"
 #include "hskel/reeb/resample_isocurve.h"
-#include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/correct_source_side.h"
+#include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
 #include "hskel/skeleton/pose_geometry.h"
@@ -671,7 +671,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                    " symmetric): D maxima at uniform levels" + found);
     if (options.branch_root_joints && trees[R].branches[b].parent >= 0)
       for (int m : members)
-        if (!corr[m].empty() && is_leaf[m]) candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
+        if (!corr[m].empty() && is_leaf[m])
+          candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
   }
 
   // Junctions a short inner branch apart are one junction (a pelvis where the tail and the legs split off at

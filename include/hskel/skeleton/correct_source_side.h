@@ -34,7 +34,8 @@ struct SourceSide {
 // source's to the reference's, over sqrt(area)) whose vote is above +min_vote, among up to `samples` vertices of
 // fit within fit_ratio of the best, taken in order of fit and at least `spacing` (over sqrt(area)) apart. No such
 // vertex: the source stays. `refine` (optional) then moves the replacement (SourceMapper::refine: by shape), kept
-// when its vote is above +min_vote too. Throws InvalidInput when the match does not fit the reference.
+// when its vote is above +min_vote too. The match's from_source, when set, is taken as the distances from
+// pose_source (match_extremities measures them). Throws InvalidInput when the match does not fit the reference.
 SourceSide correct_source_side(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
                                const ExtremityMatch& match, const std::function<int(int)>& refine = {},
                                double min_vote = 0.5, int samples = 12, double fit_ratio = 10.0,
