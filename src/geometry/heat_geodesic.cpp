@@ -57,13 +57,32 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
   fixed.insert(fixed.end(), unreferenced.begin(), unreferenced.end());
   if (options.own_poisson_solver) poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
 
+  // Per face, the two vectors of each corner that steps 2 and 3 need, laid out in the face's plane: the corner's
+  // gradient basis vector rot90(e_i) (e_i the side opposite corner i, counter-clockwise) and its divergence
+  // weight 1/2 (cot theta_{i+2} e1 + cot theta_{i+1} e2) (e1, e2 the sides from corner i). Computed once; a
+  // query is then two dot products per corner (measured on the 22.8k-face remeshed horse: the divergence took
+  // about as long as a back-substitution when both were derived from the edge lengths at each query).
   F_ = triangulation.F;
-  cot_ = half_cotangents(triangulation);
-  layout_.resize(F_.rows(), 3);
+  const Eigen::MatrixX3d cot = half_cotangents(triangulation);
+  face_.resize(F_.rows(), 12);
   for (int f = 0; f < F_.rows(); ++f) {
     const double l0 = triangulation.l(f, 0);
     const Eigen::Vector2d c2 = third_corner(l0, triangulation.l(f, 2), triangulation.l(f, 1));
-    layout_.row(f) << l0, c2.x(), c2.y();
+    if (!(l0 * c2.y() > 0.0)) {  // degenerate: no gradient
+      face_.row(f).setZero();
+      continue;
+    }
+    const Eigen::Vector2d P[3] = {{0.0, 0.0}, {l0, 0.0}, c2};
+    const double inv_area2 = 1.0 / (l0 * c2.y());  // grad u = 1 / (2 A) sum_i u_i rot90(e_i)
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector2d e = P[(i + 2) % 3] - P[(i + 1) % 3];
+      face_(f, 2 * i) = -e.y() * inv_area2;
+      face_(f, 2 * i + 1) = e.x() * inv_area2;
+      const Eigen::Vector2d e1 = P[(i + 1) % 3] - P[i], e2 = P[(i + 2) % 3] - P[i];
+      const Eigen::Vector2d w = cot(f, (i + 2) % 3) * e1 + cot(f, (i + 1) % 3) * e2;
+      face_(f, 6 + 2 * i) = w.x();
+      face_(f, 6 + 2 * i + 1) = w.y();
+    }
   }
 }
 
@@ -85,23 +104,16 @@ Eigen::VectorXd HeatGeodesicSolver::divergence(const std::vector<int>& sources) 
   // Normalised gradient per face, in the face's own plane layout, and its integrated divergence per vertex.
   Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
   for (int f = 0; f < F_.rows(); ++f) {
-    const double area2 = layout_(f, 0) * layout_(f, 2);  // twice the area
-    if (!(area2 > 0.0)) continue;
-    const Eigen::Vector2d P[3] = {{0.0, 0.0}, {layout_(f, 0), 0.0}, {layout_(f, 1), layout_(f, 2)}};
-    // grad u = 1 / (2 A) sum_i u_i rot90(e_i), e_i the side opposite corner i, counter-clockwise.
-    Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector2d e = P[(i + 2) % 3] - P[(i + 1) % 3];
-      g += u[F_(f, i)] * Eigen::Vector2d(-e.y(), e.x());
-    }
-    const double gn = g.norm();
+    const double* c = face_.row(f).data();
+    const int a = F_(f, 0), b = F_(f, 1), d = F_(f, 2);
+    const double gx = u[a] * c[0] + u[b] * c[2] + u[d] * c[4];
+    const double gy = u[a] * c[1] + u[b] * c[3] + u[d] * c[5];
+    const double gn = std::sqrt(gx * gx + gy * gy);
     if (!(gn > 0.0)) continue;
-    const Eigen::Vector2d X = -g / gn;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d e1 = P[(k + 1) % 3] - P[k], e2 = P[(k + 2) % 3] - P[k];
-      // cot_(f, j) is already halved: 1/2 (cot theta_2 e1.X + cot theta_1 e2.X).
-      div[F_(f, k)] += cot_(f, (k + 2) % 3) * e1.dot(X) + cot_(f, (k + 1) % 3) * e2.dot(X);
-    }
+    const double x = -gx / gn, y = -gy / gn;
+    div[a] += c[6] * x + c[7] * y;
+    div[b] += c[8] * x + c[9] * y;
+    div[d] += c[10] * x + c[11] * y;
   }
   return div;
 }

@@ -66,8 +66,9 @@ class HeatGeodesicSolver {
   std::unique_ptr<CholeskySolver> heat_, poisson_;
   std::vector<int> pins_;               // one vertex per component for the Poisson solve
   Eigen::MatrixX3i F_;                  // the triangulation's faces
-  Eigen::MatrixX3d cot_;                // #F by 3: 1/2 cot of the angle at each corner
-  Eigen::MatrixX3d layout_;             // #F by 3: corner 1 at (x1, 0), corner 2 at (x2, y2), corner 0 at 0
+  // #F by 12, row-major (one face's coefficients together): per corner i, rot90(e_i) / (2 A) at 2i, 2i + 1, and
+  // its divergence weight at 6 + 2i, 7 + 2i (the constructor says what they are).
+  Eigen::Matrix<double, Eigen::Dynamic, 12, Eigen::RowMajor> face_;
 };
 
 // One-call form: builds the intrinsic Delaunay triangulation, its L, M and the solver; returns the distance
