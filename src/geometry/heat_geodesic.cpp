@@ -12,7 +12,7 @@ namespace hskel {
 
 HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangulation& triangulation,
                                        const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
-                                       const HeatGeodesicOptions& options)
+                                       const HeatGeodesicOptions& options, const Eigen::VectorXi* elimination_order)
     : mesh_(&mesh) {
   if (L.rows() != mesh.num_vertices() || vertex_area.size() != mesh.num_vertices())
     throw InvalidInput("HeatGeodesicSolver: L and vertex_area must match the mesh's vertex count");
@@ -46,7 +46,8 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
   std::vector<int> unreferenced;
   for (int i = 0; i < mesh.num_vertices(); ++i)
     if (mesh.vertex_component()[i] < 0) unreferenced.push_back(i);
-  heat_ = std::make_unique<CholeskySolver>(A, unreferenced, options.solver);
+  // M + tL's pattern is L's with some off-diagonal entries dropped: L's elimination order serves it too.
+  heat_ = std::make_unique<CholeskySolver>(A, unreferenced, options.solver, elimination_order);
 
   pins_.assign(mesh.num_components(), -1);
   for (int i = 0; i < mesh.num_vertices(); ++i) {
@@ -55,7 +56,8 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
   }
   std::vector<int> fixed = pins_;
   fixed.insert(fixed.end(), unreferenced.begin(), unreferenced.end());
-  if (options.own_poisson_solver) poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver);
+  if (options.own_poisson_solver)
+    poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver, elimination_order);
 
   // Per face, the two vectors of each corner that steps 2 and 3 need, laid out in the face's plane: the corner's
   // gradient basis vector rot90(e_i) (e_i the side opposite corner i, counter-clockwise) and its divergence

@@ -69,6 +69,7 @@ MeshOperators mesh_operators(const Mesh& mesh) {
   ops.vertex_area = vertex_areas(mesh);
   ops.mean_curvature = mean_curvature(mesh, cotan_laplacian(mesh), ops.vertex_area);
   ops.gaussian_curvature = gaussian_curvature(mesh, ops.vertex_area);
+  ops.elimination_order = elimination_order(ops.L);
   return ops;
 }
 
@@ -112,7 +113,7 @@ Eigen::VectorXd poisson_field(const Mesh& mesh, const MeshOperators& ops, int so
   Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<int>(fixed.size()));
   for (size_t i = 0; i < disc.size(); ++i) values[outside + i] = kDiscSlope * disc[i].second / std::max(radius, 1e-300);
   const Eigen::VectorXd rhs = ops.vertex_area.cwiseProduct(ops.mean_curvature);
-  auto solver = std::make_shared<const CholeskySolver>(ops.L, fixed, options.solver);
+  auto solver = std::make_shared<const CholeskySolver>(ops.L, fixed, options.solver, &ops.elimination_order);
   Eigen::VectorXd p = solver->solve(rhs, values);
   if (factorisation) *factorisation = solver;
   mark_outside_nan(mesh, comp, p);
@@ -179,7 +180,8 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
 }
 
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
-                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options) {
+                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options,
+                                  const Eigen::VectorXi* elimination_order) {
   check_source(mesh, source);
   if (constraints.empty()) throw InvalidInput("harmonic function: no boundary constraint besides the source");
   const int comp = mesh.vertex_component()[source];
@@ -209,7 +211,7 @@ Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<do
     fixed.push_back(v);
     value.push_back((owner[v] >= 0 ? constraints[owner[v]].value : 0.0) + offset[v]);
   }
-  Eigen::VectorXd f = CholeskySolver(L, fixed, options.solver)
+  Eigen::VectorXd f = CholeskySolver(L, fixed, options.solver, elimination_order)
                           .solve(Eigen::VectorXd(), Eigen::Map<const Eigen::VectorXd>(value.data(), value.size()));
   mark_outside_nan(mesh, comp, f);
   return f;
@@ -247,7 +249,8 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   // radius, which neither the clustering nor the symmetry test notices.
   HeatGeodesicOptions go = options.geodesic;
   go.own_poisson_solver = false;
-  const HeatGeodesicSolver geodesic(mesh, r.operators.triangulation, r.operators.L, r.operators.vertex_area, go);
+  const HeatGeodesicSolver geodesic(mesh, r.operators.triangulation, r.operators.L, r.operators.vertex_area, go,
+                                    &r.operators.elimination_order);
   const Eigen::VectorXd from_source = geodesic.distance_with(*poisson_solver, {source});
   r.extremities = find_extremities(mesh, r.operators, r.poisson, source, from_source, options);
   r.seconds_extremities = seconds_since(t0);
@@ -258,7 +261,7 @@ HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicF
   reporter.progress("harmonic", 0.75);
 
   t0 = Clock::now();
-  r.f = harmonic_function(mesh, r.operators.L, source, r.extremities, options);
+  r.f = harmonic_function(mesh, r.operators.L, source, r.extremities, options, &r.operators.elimination_order);
   r.seconds_harmonic = seconds_since(t0);
   reporter.progress("harmonic", 1.0);
   return r;

@@ -337,7 +337,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
-    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic);
+    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic,
+                                 &geo[k].ops.elimination_order);
   });
   for (int k = 0; k < N; ++k) {
     if (moved_source[k] >= 0)

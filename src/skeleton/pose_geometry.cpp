@@ -13,7 +13,8 @@ PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options)
   PoseGeometry g;
   g.mesh = &mesh;
   g.ops = mesh_operators(mesh);
-  g.geodesic = std::make_unique<HeatGeodesicSolver>(mesh, g.ops.triangulation, g.ops.L, g.ops.vertex_area, options);
+  g.geodesic = std::make_unique<HeatGeodesicSolver>(mesh, g.ops.triangulation, g.ops.L, g.ops.vertex_area, options,
+                                                    &g.ops.elimination_order);
   g.component = 0;
   for (int i = 0; i < mesh.num_vertices(); ++i)
     if (mesh.vertex_component()[i] == g.component) g.area += g.ops.vertex_area[i];

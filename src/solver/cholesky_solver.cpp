@@ -41,10 +41,23 @@ class FlushDenormals {
 
 }  // namespace
 
+Eigen::VectorXi elimination_order(const Eigen::SparseMatrix<double>& A) {
+  if (A.rows() != A.cols()) throw InvalidInput("elimination_order: the matrix must be square");
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P;
+  Eigen::AMDOrdering<int>()(A, P);  // P: new position -> unknown, as SimplicialLLT uses it (inverted below)
+  Eigen::VectorXi rank(A.rows());
+  for (int k = 0; k < P.indices().size(); ++k) rank[P.indices()[k]] = k;
+  return rank;
+}
+
 struct CholeskySolver::Impl {
   std::vector<int> free_index;   // position in x of each free unknown
   Eigen::SparseMatrix<double> A_IC;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> ldlt;  // LLT: measured ~10-30% faster than LDLT here
+  // LLT: measured ~10-30% faster than LDLT here. With a given order the free unknowns are numbered in it and
+  // factored as they come (natural ordering).
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ordered;
+  bool use_ordered = false;
 #ifdef HSKEL_HAVE_CHOLMOD
   std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> cholmod;
 #endif
@@ -58,16 +71,43 @@ struct CholeskySolver::Impl {
       return x;
     }
 #endif
-    Eigen::VectorXd x = ldlt.solve(rhs);
-    if (ldlt.info() != Eigen::Success) throw SolverFailure("sparse Cholesky solve failed");
+    Eigen::VectorXd x = use_ordered ? Eigen::VectorXd(ordered.solve(rhs)) : Eigen::VectorXd(ldlt.solve(rhs));
+    if ((use_ordered ? ordered.info() : ldlt.info()) != Eigen::Success)
+      throw SolverFailure("sparse Cholesky solve failed");
     return x;
   }
 };
 
+namespace {
+
+// Factors A_II with `llt` and checks its pivots (SolverFailure when A_II is not positive definite or singular).
+template <typename LLT>
+void factor_checked(LLT& llt, const Eigen::SparseMatrix<double>& A_II, double singular_pivot_tolerance) {
+  {
+    const FlushDenormals guard;
+    llt.compute(A_II);
+  }
+  if (llt.info() != Eigen::Success)
+    throw SolverFailure("sparse Cholesky factorisation failed: the constrained matrix is not positive definite (does every connected component have a fixed vertex?)");
+  // Pivots of the LLT factor are sqrt(D) of the LDLT one.
+  const Eigen::VectorXd D = Eigen::VectorXd(llt.matrixL().nestedExpression().diagonal()).array().square();
+  const double dmax = D.cwiseAbs().maxCoeff();
+  if (!(D.minCoeff() > singular_pivot_tolerance * dmax))
+    throw SolverFailure(
+        "the constrained system is singular: some connected component of the mesh has no fixed vertex "
+        "(or the matrix is not positive semi-definite)");
+}
+
+}  // namespace
+
 CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector<int> fixed,
-                               const CholeskySolverOptions& options)
+                               const CholeskySolverOptions& options, const Eigen::VectorXi* order)
     : impl_(std::make_unique<Impl>()), n_(static_cast<int>(A.rows())), fixed_(std::move(fixed)) {
   if (A.rows() != A.cols() || A.rows() == 0) throw InvalidInput("CholeskySolver: matrix must be square, non-empty");
+  if (order && order->size() == 0) order = nullptr;  // none given
+  if (order && order->size() != n_)
+    throw InvalidInput("CholeskySolver: the elimination order has " + std::to_string(order->size()) +
+                       " entries for " + std::to_string(n_) + " unknowns");
   std::vector<int> role(n_, -1);  // -1 free, else position in fixed_
   for (size_t k = 0; k < fixed_.size(); ++k) {
     const int c = fixed_[k];
@@ -77,17 +117,41 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
   }
   std::vector<int> local(n_, -1);
   for (int i = 0; i < n_; ++i)
-    if (role[i] < 0) {
-      local[i] = static_cast<int>(impl_->free_index.size());
-      impl_->free_index.push_back(i);
-    }
+    if (role[i] < 0) impl_->free_index.push_back(i);
   const int nfree = static_cast<int>(impl_->free_index.size());
+  // Without a CHOLMOD system (which orders its own), a given order numbers the free unknowns.
+  const bool want_cholmod = options.backend == SolverBackend::cholmod ||
+                            (options.backend == SolverBackend::automatic && nfree >= options.cholmod_min_size);
+  impl_->use_ordered = order && !want_cholmod;
+  if (impl_->use_ordered) {
+    std::vector<int> seen(n_, -1);
+    for (int i = 0; i < n_; ++i) {
+      const int r = (*order)[i];
+      if (r < 0 || r >= n_ || seen[r] >= 0)
+        throw InvalidInput("CholeskySolver: the elimination order is not a permutation of 0.." + std::to_string(n_ - 1));
+      seen[r] = i;
+    }
+    std::sort(impl_->free_index.begin(), impl_->free_index.end(),
+              [&](int a, int b) { return (*order)[a] < (*order)[b]; });
+  }
+  for (int k = 0; k < nfree; ++k) local[impl_->free_index[k]] = k;
   if (nfree == 0) return;
 
-  // A_II is assembled column by column, lower triangle only (all the factorisations read), without sorting:
-  // the free renumbering is monotonic, so the rows of a column stay in order.
+  // A_II, lower triangle only (all the factorisations read). In the matrix's own order it is assembled column by
+  // column without sorting (the free renumbering is monotonic, so the rows of a column stay in order); in a
+  // given order, from triplets.
   Eigen::SparseMatrix<double> A_II(nfree, nfree);
-  {
+  if (impl_->use_ordered) {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(A.nonZeros() / 2 + n_);
+    for (int col = 0; col < A.outerSize(); ++col) {
+      if (local[col] < 0) continue;
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
+        if (local[it.row()] >= 0 && it.row() >= col)
+          t.emplace_back(std::max(local[it.row()], local[col]), std::min(local[it.row()], local[col]), it.value());
+    }
+    A_II.setFromTriplets(t.begin(), t.end());
+  } else {
     Eigen::VectorXi count = Eigen::VectorXi::Zero(nfree);
     for (int col = 0; col < A.outerSize(); ++col) {
       if (local[col] < 0) continue;
@@ -109,8 +173,6 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
   impl_->A_IC.resize(nfree, static_cast<int>(fixed_.size()));
   impl_->A_IC.setFromTriplets(tIC.begin(), tIC.end());
 
-  bool want_cholmod = options.backend == SolverBackend::cholmod ||
-                      (options.backend == SolverBackend::automatic && nfree >= options.cholmod_min_size);
 #ifdef HSKEL_HAVE_CHOLMOD
   if (want_cholmod) {
     impl_->use_cholmod = true;
@@ -128,21 +190,11 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
 #else
   if (options.backend == SolverBackend::cholmod)
     throw SolverFailure("CholeskySolver: hskel was built without CHOLMOD");
-  want_cholmod = false;
 #endif
-  {
-    const FlushDenormals guard;
-    impl_->ldlt.compute(A_II);
-  }
-  if (impl_->ldlt.info() != Eigen::Success)
-    throw SolverFailure("sparse Cholesky factorisation failed: the constrained matrix is not positive definite (does every connected component have a fixed vertex?)");
-  // Pivots of the LLT factor are sqrt(D) of the LDLT one.
-  const Eigen::VectorXd D = Eigen::VectorXd(impl_->ldlt.matrixL().nestedExpression().diagonal()).array().square();
-  const double dmax = D.cwiseAbs().maxCoeff();
-  if (!(D.minCoeff() > options.singular_pivot_tolerance * dmax))
-    throw SolverFailure(
-        "the constrained system is singular: some connected component of the mesh has no fixed vertex "
-        "(or the matrix is not positive semi-definite)");
+  if (impl_->use_ordered)
+    factor_checked(impl_->ordered, A_II, options.singular_pivot_tolerance);
+  else
+    factor_checked(impl_->ldlt, A_II, options.singular_pivot_tolerance);
 }
 
 CholeskySolver::~CholeskySolver() = default;

@@ -9,11 +9,13 @@
 namespace hskel {
 namespace {
 
-// A harmonic function on a cylinder with its rims fixed at 0 and 1 is linear in the height.
-void expect_linear_on_cylinder(const CholeskySolverOptions& options) {
+// A harmonic function on a cylinder with its rims fixed at 0 and 1 is linear in the height; `ordered` factors it
+// in the elimination order of the whole Laplacian.
+void expect_linear_on_cylinder(const CholeskySolverOptions& options, bool ordered = false) {
   const double height = 3.0;
   const Mesh m = test::open_cylinder(1.0, height, 48, 40);
   const auto L = cotan_laplacian(m);
+  const Eigen::VectorXi order = elimination_order(L);
   std::vector<int> fixed;
   std::vector<double> values;
   for (const auto& loop : m.boundary_loops())
@@ -21,12 +23,36 @@ void expect_linear_on_cylinder(const CholeskySolverOptions& options) {
       fixed.push_back(v);
       values.push_back(m.V()(v, 2) / height);
     }
-  const CholeskySolver solver(L, fixed, options);
+  const CholeskySolver solver(L, fixed, options, ordered ? &order : nullptr);
   const Eigen::VectorXd f = solver.solve(Eigen::VectorXd(), Eigen::Map<Eigen::VectorXd>(values.data(), values.size()));
   for (int i = 0; i < m.num_vertices(); ++i) EXPECT_NEAR(f[i], m.V()(i, 2) / height, 1e-9);
 }
 
 TEST(CholeskySolver, HarmonicOnCylinderIsLinearInHeight) { expect_linear_on_cylinder({}); }
+
+TEST(CholeskySolver, HarmonicOnCylinderIsLinearInHeightInAGivenOrder) { expect_linear_on_cylinder({}, true); }
+
+TEST(CholeskySolver, GivenOrderGivesTheSameSolution) {
+  // A Laplacian pinned on a disc and a random right-hand side: the shared order (computed on the whole pattern)
+  // and the solver's own (on the free unknowns) solve the same system.
+  const Mesh m = test::icosphere(4);
+  const auto L = cotan_laplacian(m);
+  const Eigen::VectorXi order = elimination_order(L);
+  ASSERT_EQ(order.size(), m.num_vertices());
+  std::vector<int> fixed{0};
+  for (int k = m.vv_offset()[0]; k < m.vv_offset()[1]; ++k) fixed.push_back(m.vv_index()[k]);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(m.num_vertices());
+  const Eigen::VectorXd values = Eigen::VectorXd::LinSpaced(static_cast<int>(fixed.size()), 0.0, 1.0);
+  const Eigen::VectorXd own = CholeskySolver(L, fixed).solve(b, values);
+  const Eigen::VectorXd shared = CholeskySolver(L, fixed, {}, &order).solve(b, values);
+  EXPECT_LT((own - shared).cwiseAbs().maxCoeff(), 1e-9 * own.cwiseAbs().maxCoeff());
+  for (size_t k = 0; k < fixed.size(); ++k) EXPECT_DOUBLE_EQ(shared[fixed[k]], values[static_cast<int>(k)]);
+  const Eigen::VectorXd r = L * shared - b;
+  std::vector<bool> is_fixed(m.num_vertices(), false);
+  for (int v : fixed) is_fixed[v] = true;
+  for (int i = 0; i < m.num_vertices(); ++i)
+    if (!is_fixed[i]) EXPECT_NEAR(r[i], 0.0, 1e-9);
+}
 
 TEST(CholeskySolver, CholmodBackendAgreesWhenAvailable) {
   CholeskySolverOptions o;
@@ -67,6 +93,12 @@ TEST(CholeskySolver, BadArgumentsThrowInvalidInput) {
   const CholeskySolver s(L, {0});
   EXPECT_THROW(s.solve(Eigen::VectorXd::Zero(3)), InvalidInput);
   EXPECT_THROW(s.solve(Eigen::VectorXd(), Eigen::VectorXd::Zero(2)), InvalidInput);
+  const Eigen::VectorXi short_order = Eigen::VectorXi::LinSpaced(3, 0, 2);
+  EXPECT_THROW(CholeskySolver(L, {0}, {}, &short_order), InvalidInput);
+  Eigen::VectorXi repeated = elimination_order(L);
+  repeated[1] = repeated[0];
+  EXPECT_THROW(CholeskySolver(L, {0}, {}, &repeated), InvalidInput);
+  EXPECT_THROW(elimination_order(Eigen::SparseMatrix<double>(3, 4)), InvalidInput);
 }
 
 }  // namespace

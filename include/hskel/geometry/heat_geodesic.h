@@ -42,11 +42,12 @@ class HeatGeodesicSolver {
  public:
   // triangulation: the mesh's faces with their lengths (extrinsic_triangulation) or its intrinsic Delaunay
   // triangulation; L: the cotan Laplacian of that triangulation; vertex_area: lumped mass (all reused, not
-  // recomputed; the triangulation is copied). Throws InvalidInput when the sizes do not match the mesh,
-  // SolverFailure when a factorisation fails.
+  // recomputed; the triangulation is copied); elimination_order: an elimination order of L's pattern for both
+  // factorisations (MeshOperators::elimination_order), or null for their own. Throws InvalidInput when the
+  // sizes do not match the mesh, SolverFailure when a factorisation fails.
   HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangulation& triangulation,
                      const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& vertex_area,
-                     const HeatGeodesicOptions& options = {});
+                     const HeatGeodesicOptions& options = {}, const Eigen::VectorXi* elimination_order = nullptr);
   ~HeatGeodesicSolver();
 
   // #V distance to the nearest of `sources` (vertex indices). Throws InvalidInput for an empty or

@@ -73,6 +73,9 @@ struct MeshOperators {
   Eigen::VectorXd vertex_area;     // lumped mass
   Eigen::VectorXd mean_curvature;  // signed H
   Eigen::VectorXd gaussian_curvature;
+  // An elimination order of L's pattern (elimination_order in hskel/solver/cholesky_solver.h), shared by every
+  // factorisation of this mesh's systems.
+  Eigen::VectorXi elimination_order;
 };
 MeshOperators mesh_operators(const Mesh& mesh);
 
@@ -94,7 +97,8 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
 // NaN outside the source's component. Throws InvalidInput when a constraint vertex is out of range or not
 // in the source's component.
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
-                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options = {});
+                                  const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options = {},
+                                  const Eigen::VectorXi* elimination_order = nullptr);
 
 // The constraint disc of `center`: vertices within `radius` along mesh edges with their distance, nearest
 // first.

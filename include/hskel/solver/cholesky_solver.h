@@ -34,12 +34,22 @@ struct CholeskySolverOptions {
   double singular_pivot_tolerance = 1e-12;
 };
 
+// A fill-reducing elimination order of the n unknowns of a matrix's full pattern (Eigen's approximate minimum
+// degree): rank[i] is unknown i's position in it. One mesh's systems (the heat step, the Poisson steps, the
+// harmonic function) are its Laplacian's pattern, or part of it, with different vertices fixed; the order of the
+// free unknowns induced by the full one fills in no more than the full one does on them, so they share one
+// ordering instead of each computing its own (measured on the 8.6k-vertex remeshed horse: the ordering was
+// about half of each 15 ms factorisation). Throws InvalidInput for a non-square matrix.
+Eigen::VectorXi elimination_order(const Eigen::SparseMatrix<double>& A);
+
 class CholeskySolver {
  public:
-  // A: n by n symmetric; fixed: distinct indices in [0, n) with prescribed values. Throws InvalidInput
-  // for bad sizes or indices, SolverFailure if the factorisation fails or A_II is singular.
+  // A: n by n symmetric; fixed: distinct indices in [0, n) with prescribed values. order: an elimination
+  // order of the n unknowns (elimination_order() of A or of a matrix whose pattern holds A's), or null (or
+  // empty) to compute one for the free unknowns here. Throws InvalidInput for bad sizes or indices, SolverFailure if the
+  // factorisation fails or A_II is singular.
   explicit CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector<int> fixed = {},
-                          const CholeskySolverOptions& options = {});
+                          const CholeskySolverOptions& options = {}, const Eigen::VectorXi* order = nullptr);
   ~CholeskySolver();
   CholeskySolver(CholeskySolver&&) noexcept;
   CholeskySolver& operator=(CholeskySolver&&) noexcept;
