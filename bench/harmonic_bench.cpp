@@ -70,7 +70,8 @@ void BM_HeatGeodesicFactor(benchmark::State& state) {
   if (!setup(state, m)) return;
   const MeshOperators ops = mesh_operators(*m);
   for (auto _ : state) {
-    HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area);
+    // With the mesh's elimination order (computed by mesh_operators), as every pipeline stage builds it.
+    HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area, {}, &ops.elimination_order);
     benchmark::DoNotOptimize(&solver);
   }
 }
@@ -79,7 +80,7 @@ void BM_HeatGeodesicQuery(benchmark::State& state) {
   const Mesh* m;
   if (!setup(state, m)) return;
   const MeshOperators ops = mesh_operators(*m);
-  const HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area);
+  const HeatGeodesicSolver solver(*m, ops.triangulation, ops.L, ops.vertex_area, {}, &ops.elimination_order);
   const int source = horse_nose(*m);
   for (auto _ : state) benchmark::DoNotOptimize(solver.distance({source}));
 }
