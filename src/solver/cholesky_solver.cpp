@@ -53,11 +53,9 @@ Eigen::VectorXi elimination_order(const Eigen::SparseMatrix<double>& A) {
 struct CholeskySolver::Impl {
   std::vector<int> free_index;   // position in x of each free unknown
   Eigen::SparseMatrix<double> A_IC;
-  // LLT: measured ~10-30% faster than LDLT here. With a given order the free unknowns are numbered in it and
-  // factored as they come (natural ordering).
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> ldlt;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ordered;
-  bool use_ordered = false;
+  // LLT: measured ~10-30% faster than LDLT here. The free unknowns are numbered in the elimination order
+  // (given, or elimination_order() of A), so they are factored as they come (natural ordering).
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt;
 #ifdef HSKEL_HAVE_CHOLMOD
   std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> cholmod;
 #endif
@@ -71,34 +69,11 @@ struct CholeskySolver::Impl {
       return x;
     }
 #endif
-    Eigen::VectorXd x = use_ordered ? Eigen::VectorXd(ordered.solve(rhs)) : Eigen::VectorXd(ldlt.solve(rhs));
-    if ((use_ordered ? ordered.info() : ldlt.info()) != Eigen::Success)
-      throw SolverFailure("sparse Cholesky solve failed");
+    Eigen::VectorXd x = llt.solve(rhs);
+    if (llt.info() != Eigen::Success) throw SolverFailure("sparse Cholesky solve failed");
     return x;
   }
 };
-
-namespace {
-
-// Factors A_II with `llt` and checks its pivots (SolverFailure when A_II is not positive definite or singular).
-template <typename LLT>
-void factor_checked(LLT& llt, const Eigen::SparseMatrix<double>& A_II, double singular_pivot_tolerance) {
-  {
-    const FlushDenormals guard;
-    llt.compute(A_II);
-  }
-  if (llt.info() != Eigen::Success)
-    throw SolverFailure("sparse Cholesky factorisation failed: the constrained matrix is not positive definite (does every connected component have a fixed vertex?)");
-  // Pivots of the LLT factor are sqrt(D) of the LDLT one.
-  const Eigen::VectorXd D = Eigen::VectorXd(llt.matrixL().nestedExpression().diagonal()).array().square();
-  const double dmax = D.cwiseAbs().maxCoeff();
-  if (!(D.minCoeff() > singular_pivot_tolerance * dmax))
-    throw SolverFailure(
-        "the constrained system is singular: some connected component of the mesh has no fixed vertex "
-        "(or the matrix is not positive semi-definite)");
-}
-
-}  // namespace
 
 CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector<int> fixed,
                                const CholeskySolverOptions& options, const Eigen::VectorXi* order)
@@ -119,29 +94,35 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
   for (int i = 0; i < n_; ++i)
     if (role[i] < 0) impl_->free_index.push_back(i);
   const int nfree = static_cast<int>(impl_->free_index.size());
-  // Without a CHOLMOD system (which orders its own), a given order numbers the free unknowns.
+  // The free unknowns in elimination order (CHOLMOD orders its own system: there they keep the matrix's order).
+#ifdef HSKEL_HAVE_CHOLMOD
   const bool want_cholmod = options.backend == SolverBackend::cholmod ||
                             (options.backend == SolverBackend::automatic && nfree >= options.cholmod_min_size);
-  impl_->use_ordered = order && !want_cholmod;
-  if (impl_->use_ordered) {
-    std::vector<int> seen(n_, -1);
+#else
+  if (options.backend == SolverBackend::cholmod)
+    throw SolverFailure("CholeskySolver: hskel was built without CHOLMOD");
+  const bool want_cholmod = false;
+#endif
+  if (order) {
+    std::vector<bool> seen(n_, false);
     for (int i = 0; i < n_; ++i) {
       const int r = (*order)[i];
-      if (r < 0 || r >= n_ || seen[r] >= 0)
+      if (r < 0 || r >= n_ || seen[r])
         throw InvalidInput("CholeskySolver: the elimination order is not a permutation of 0.." + std::to_string(n_ - 1));
-      seen[r] = i;
+      seen[r] = true;
     }
-    std::sort(impl_->free_index.begin(), impl_->free_index.end(),
-              [&](int a, int b) { return (*order)[a] < (*order)[b]; });
+  }
+  if (!want_cholmod && nfree > 0) {
+    const Eigen::VectorXi own = order ? Eigen::VectorXi() : elimination_order(A);
+    const Eigen::VectorXi& rank = order ? *order : own;
+    std::sort(impl_->free_index.begin(), impl_->free_index.end(), [&](int a, int b) { return rank[a] < rank[b]; });
   }
   for (int k = 0; k < nfree; ++k) local[impl_->free_index[k]] = k;
   if (nfree == 0) return;
 
-  // A_II, lower triangle only (all the factorisations read). In the matrix's own order it is assembled column by
-  // column without sorting (the free renumbering is monotonic, so the rows of a column stay in order); in a
-  // given order, from triplets.
+  // A_II, lower triangle only (all the factorisations read).
   Eigen::SparseMatrix<double> A_II(nfree, nfree);
-  if (impl_->use_ordered) {
+  {
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(A.nonZeros() / 2 + n_);
     for (int col = 0; col < A.outerSize(); ++col) {
@@ -151,20 +132,6 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
           t.emplace_back(std::max(local[it.row()], local[col]), std::min(local[it.row()], local[col]), it.value());
     }
     A_II.setFromTriplets(t.begin(), t.end());
-  } else {
-    Eigen::VectorXi count = Eigen::VectorXi::Zero(nfree);
-    for (int col = 0; col < A.outerSize(); ++col) {
-      if (local[col] < 0) continue;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
-        if (local[it.row()] >= local[col]) ++count[local[col]];
-    }
-    A_II.reserve(count);
-    for (int col = 0; col < A.outerSize(); ++col) {
-      if (local[col] < 0) continue;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
-        if (local[it.row()] >= local[col]) A_II.insert(local[it.row()], local[col]) = it.value();
-    }
-    A_II.makeCompressed();
   }
   std::vector<Eigen::Triplet<double>> tIC;
   for (size_t k = 0; k < fixed_.size(); ++k)
@@ -187,14 +154,20 @@ CholeskySolver::CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector
           "have a fixed vertex?)");
     return;
   }
-#else
-  if (options.backend == SolverBackend::cholmod)
-    throw SolverFailure("CholeskySolver: hskel was built without CHOLMOD");
 #endif
-  if (impl_->use_ordered)
-    factor_checked(impl_->ordered, A_II, options.singular_pivot_tolerance);
-  else
-    factor_checked(impl_->ldlt, A_II, options.singular_pivot_tolerance);
+  {
+    const FlushDenormals guard;
+    impl_->llt.compute(A_II);
+  }
+  if (impl_->llt.info() != Eigen::Success)
+    throw SolverFailure("sparse Cholesky factorisation failed: the constrained matrix is not positive definite (does every connected component have a fixed vertex?)");
+  // Pivots of the LLT factor are sqrt(D) of the LDLT one.
+  const Eigen::VectorXd D = Eigen::VectorXd(impl_->llt.matrixL().nestedExpression().diagonal()).array().square();
+  const double dmax = D.cwiseAbs().maxCoeff();
+  if (!(D.minCoeff() > options.singular_pivot_tolerance * dmax))
+    throw SolverFailure(
+        "the constrained system is singular: some connected component of the mesh has no fixed vertex "
+        "(or the matrix is not positive semi-definite)");
 }
 
 CholeskySolver::~CholeskySolver() = default;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 #include "hskel/core/error.h"
 #include "hskel/geometry/cotan_laplacian.h"
 #include "test_support.h"
@@ -32,26 +36,37 @@ TEST(CholeskySolver, HarmonicOnCylinderIsLinearInHeight) { expect_linear_on_cyli
 
 TEST(CholeskySolver, HarmonicOnCylinderIsLinearInHeightInAGivenOrder) { expect_linear_on_cylinder({}, true); }
 
-TEST(CholeskySolver, GivenOrderGivesTheSameSolution) {
-  // A Laplacian pinned on a disc and a random right-hand side: the shared order (computed on the whole pattern)
-  // and the solver's own (on the free unknowns) solve the same system.
+TEST(CholeskySolver, AnyGivenOrderSolvesTheSameSystem) {
+  // A Laplacian pinned on a disc and a random right-hand side, factored in the shared order (computed on the whole
+  // pattern), in the matrix's own numbering and in a random permutation: an order changes the fill, not the
+  // solution, so all three agree and satisfy the free equations.
   const Mesh m = test::icosphere(4);
   const auto L = cotan_laplacian(m);
-  const Eigen::VectorXi order = elimination_order(L);
-  ASSERT_EQ(order.size(), m.num_vertices());
+  const int n = m.num_vertices();
+  const Eigen::VectorXi amd = elimination_order(L);
+  ASSERT_EQ(amd.size(), n);
+  const Eigen::VectorXi identity = Eigen::VectorXi::LinSpaced(n, 0, n - 1);
+  Eigen::VectorXi shuffled = identity;
+  std::mt19937 rng(7);
+  std::shuffle(shuffled.data(), shuffled.data() + n, rng);
   std::vector<int> fixed{0};
   for (int k = m.vv_offset()[0]; k < m.vv_offset()[1]; ++k) fixed.push_back(m.vv_index()[k]);
-  const Eigen::VectorXd b = Eigen::VectorXd::Random(m.num_vertices());
-  const Eigen::VectorXd values = Eigen::VectorXd::LinSpaced(static_cast<int>(fixed.size()), 0.0, 1.0);
-  const Eigen::VectorXd own = CholeskySolver(L, fixed).solve(b, values);
-  const Eigen::VectorXd shared = CholeskySolver(L, fixed, {}, &order).solve(b, values);
-  EXPECT_LT((own - shared).cwiseAbs().maxCoeff(), 1e-9 * own.cwiseAbs().maxCoeff());
-  for (size_t k = 0; k < fixed.size(); ++k) EXPECT_DOUBLE_EQ(shared[fixed[k]], values[static_cast<int>(k)]);
-  const Eigen::VectorXd r = L * shared - b;
-  std::vector<bool> is_fixed(m.num_vertices(), false);
+  std::vector<bool> is_fixed(n, false);
   for (int v : fixed) is_fixed[v] = true;
-  for (int i = 0; i < m.num_vertices(); ++i)
-    if (!is_fixed[i]) EXPECT_NEAR(r[i], 0.0, 1e-9);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+  const Eigen::VectorXd values = Eigen::VectorXd::LinSpaced(static_cast<int>(fixed.size()), 0.0, 1.0);
+  const Eigen::VectorXd reference = CholeskySolver(L, fixed, {}, &amd).solve(b, values);
+  for (const Eigen::VectorXi* order : std::vector<const Eigen::VectorXi*>{&amd, &identity, &shuffled}) {
+    const Eigen::VectorXd x = CholeskySolver(L, fixed, {}, order).solve(b, values);
+    EXPECT_LT((x - reference).cwiseAbs().maxCoeff(), 1e-9 * reference.cwiseAbs().maxCoeff());
+    for (size_t k = 0; k < fixed.size(); ++k) EXPECT_DOUBLE_EQ(x[fixed[k]], values[static_cast<int>(k)]);
+    const Eigen::VectorXd r = L * x - b;
+    for (int i = 0; i < n; ++i) {
+      if (!is_fixed[i]) {
+        EXPECT_NEAR(r[i], 0.0, 1e-9);
+      }
+    }
+  }
 }
 
 TEST(CholeskySolver, CholmodBackendAgreesWhenAvailable) {

@@ -46,7 +46,7 @@ class CholeskySolver {
  public:
   // A: n by n symmetric; fixed: distinct indices in [0, n) with prescribed values. order: an elimination
   // order of the n unknowns (elimination_order() of A or of a matrix whose pattern holds A's), or null (or
-  // empty) to compute one for the free unknowns here. Throws InvalidInput for bad sizes or indices, SolverFailure if the
+  // empty) to compute elimination_order(A) here; the free unknowns are factored in the order it induces. Throws InvalidInput for bad sizes or indices, SolverFailure if the
   // factorisation fails or A_II is singular.
   explicit CholeskySolver(const Eigen::SparseMatrix<double>& A, std::vector<int> fixed = {},
                           const CholeskySolverOptions& options = {}, const Eigen::VectorXi* order = nullptr);
