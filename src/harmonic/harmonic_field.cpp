@@ -14,6 +14,7 @@
 #include "hskel/geometry/curvature.h"
 #include "hskel/geometry/mass_matrix.h"
 #include "hskel/geometry/persistent_maxima.h"
+#include "hskel/mesh/refine_near.h"
 
 namespace hskel {
 namespace {
@@ -21,6 +22,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // Value change across a constraint disc (see the header).
 constexpr double kDiscSlope = 1e-9;
+// Edges are refined within this many constraint radii of a disc's centre (HarmonicFieldOptions::constraint_max_edge).
+constexpr double kRefineReach = 1.5;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -47,6 +50,37 @@ void mark_outside_nan(const Mesh& mesh, int component, Eigen::VectorXd& x) {
     if (mesh.vertex_component()[i] != component) x[i] = std::numeric_limits<double>::quiet_NaN();
 }
 
+// L f = 0 with every constraint held on its disc of `mesh` (checked by the caller).
+Eigen::VectorXd solve_harmonic(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
+                               const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options,
+                               const Eigen::VectorXi* elimination_order) {
+  const int comp = mesh.vertex_component()[source];
+  std::vector<int> owner(mesh.num_vertices(), -2);  // -2 free, -1 outside/source (value 0), k: constraint k
+  for (int v : vertices_outside(mesh, comp)) owner[v] = -1;
+  const double radius = options.constraint_radius * std::sqrt(mesh.area());
+  const double scale = kDiscSlope / std::max(radius, 1e-300);
+  // The constraint vertices themselves first, so that overlapping discs never swallow a centre.
+  std::vector<double> offset(mesh.num_vertices(), 0.0);
+  owner[source] = -1;
+  for (size_t k = 0; k < constraints.size(); ++k) owner[constraints[k].vertex] = static_cast<int>(k);
+  for (const auto& [v, d] : constraint_disc(mesh, source, radius))
+    if (owner[v] == -2) owner[v] = -1, offset[v] = scale * d;
+  for (size_t k = 0; k < constraints.size(); ++k)
+    for (const auto& [v, d] : constraint_disc(mesh, constraints[k].vertex, radius))
+      if (owner[v] == -2) owner[v] = static_cast<int>(k), offset[v] = -scale * d;
+  std::vector<int> fixed;
+  std::vector<double> value;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (owner[v] == -2) continue;
+    fixed.push_back(v);
+    value.push_back((owner[v] >= 0 ? constraints[owner[v]].value : 0.0) + offset[v]);
+  }
+  Eigen::VectorXd f = CholeskySolver(L, fixed, options.solver, elimination_order)
+                          .solve(Eigen::VectorXd(), Eigen::Map<const Eigen::VectorXd>(value.data(), value.size()));
+  mark_outside_nan(mesh, comp, f);
+  return f;
+}
+
 }  // namespace
 
 bool HarmonicFieldOptions::is_valid(std::string* why) const {
@@ -59,6 +93,8 @@ bool HarmonicFieldOptions::is_valid(std::string* why) const {
   if (!(symmetry_tolerance >= 0.0 && symmetry_tolerance < 1.0)) return fail("symmetry_tolerance must be in [0, 1)");
   if (!(geodesic.t_factor > 0.0)) return fail("geodesic.t_factor must be > 0");
   if (!(constraint_radius >= 0.0 && constraint_radius < 0.5)) return fail("constraint_radius must be in [0, 0.5)");
+  if (!(constraint_max_edge == 0.0 || (constraint_max_edge >= 0.05 && constraint_max_edge <= 10.0)))
+    return fail("constraint_max_edge must be 0 (off) or in [0.05, 10]");
   return true;
 }
 
@@ -179,42 +215,34 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
   return kept;
 }
 
+
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
                                   const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options,
                                   const Eigen::VectorXi* elimination_order) {
   check_source(mesh, source);
   if (constraints.empty()) throw InvalidInput("harmonic function: no boundary constraint besides the source");
   const int comp = mesh.vertex_component()[source];
-  std::vector<int> owner(mesh.num_vertices(), -2);  // -2 free, -1 outside/source (value 0), k: constraint k
-  for (int v : vertices_outside(mesh, comp)) owner[v] = -1;
   for (const auto& c : constraints) {
     if (c.vertex < 0 || c.vertex >= mesh.num_vertices() || mesh.vertex_component()[c.vertex] != comp)
       throw InvalidInput("harmonic function: constraint vertex " + std::to_string(c.vertex) +
                          " is not on the source's component");
     if (c.vertex == source) throw InvalidInput("harmonic function: a constraint is at the source vertex");
   }
-  const double radius = options.constraint_radius * std::sqrt(mesh.area());
-  const double scale = kDiscSlope / std::max(radius, 1e-300);
-  // The constraint vertices themselves first, so that overlapping discs never swallow a centre.
-  std::vector<double> offset(mesh.num_vertices(), 0.0);
-  owner[source] = -1;
-  for (size_t k = 0; k < constraints.size(); ++k) owner[constraints[k].vertex] = static_cast<int>(k);
-  for (const auto& [v, d] : constraint_disc(mesh, source, radius))
-    if (owner[v] == -2) owner[v] = -1, offset[v] = scale * d;
-  for (size_t k = 0; k < constraints.size(); ++k)
-    for (const auto& [v, d] : constraint_disc(mesh, constraints[k].vertex, radius))
-      if (owner[v] == -2) owner[v] = static_cast<int>(k), offset[v] = -scale * d;
-  std::vector<int> fixed;
-  std::vector<double> value;
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    if (owner[v] == -2) continue;
-    fixed.push_back(v);
-    value.push_back((owner[v] >= 0 ? constraints[owner[v]].value : 0.0) + offset[v]);
+  if (options.constraint_radius > 0.0 && options.constraint_max_edge > 0.0) {
+    // Where the mesh is coarser than the discs, f is solved on a copy refined around their centres (the header)
+    // and read back at the mesh's own vertices, which the refinement keeps in place and in order.
+    const double radius = options.constraint_radius * std::sqrt(mesh.area());
+    std::vector<int> centres{source};
+    for (const auto& c : constraints) centres.push_back(c.vertex);
+    const RefinedMesh fine =
+        refine_near(mesh, centres, kRefineReach * radius, options.constraint_max_edge * radius);
+    if (fine.added > 0) {
+      const Eigen::SparseMatrix<double> fine_L =
+          cotan_laplacian(intrinsic_delaunay(fine.mesh), fine.mesh.num_vertices());
+      return solve_harmonic(fine.mesh, fine_L, source, constraints, options, nullptr).head(mesh.num_vertices());
+    }
   }
-  Eigen::VectorXd f = CholeskySolver(L, fixed, options.solver, elimination_order)
-                          .solve(Eigen::VectorXd(), Eigen::Map<const Eigen::VectorXd>(value.data(), value.size()));
-  mark_outside_nan(mesh, comp, f);
-  return f;
+  return solve_harmonic(mesh, L, source, constraints, options, elimination_order);
 }
 
 HarmonicFieldResult harmonic_field(const Mesh& mesh, int source, const HarmonicFieldOptions& options,

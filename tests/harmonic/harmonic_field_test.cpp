@@ -50,17 +50,26 @@ TEST(HarmonicField, NormalisedWithMaximumPrincipleAndSymmetricValues) {
   std::map<int, int> group_size;
   for (const auto& e : r.extremities) ++group_size[e.symmetry_group];
   for (const auto& [g, n] : group_size) EXPECT_EQ(n, 2) << "group " << g;
-  // The field is harmonic: L f vanishes away from the constraint discs.
+  // The field is harmonic: L f vanishes away from the constraint discs. Within 1.5 disc radii of their centres
+  // the mesh may have been refined (constraint_max_edge), and f is harmonic for the refined mesh's L there: the
+  // check leaves out that zone and two edges around it.
   const Eigen::VectorXd Lf = r.operators.L * r.f;
-  std::vector<bool> fixed(pose.mesh.num_vertices(), false);
+  double longest = 0.0;
+  for (int e = 0; e < pose.mesh.num_edges(); ++e)
+    longest = std::max(longest, (pose.mesh.V().row(pose.mesh.E()(e, 0)) - pose.mesh.V().row(pose.mesh.E()(e, 1))).norm());
   const double radius = HarmonicFieldOptions{}.constraint_radius * std::sqrt(pose.mesh.area());
-  for (const auto& [v, d] : constraint_disc(pose.mesh, pose.source_vertex, radius)) fixed[v] = true;
-  for (const auto& e : r.extremities)
-    for (const auto& [v, d] : constraint_disc(pose.mesh, e.vertex, radius)) fixed[v] = true;
-  for (int i = 0; i < pose.mesh.num_vertices(); ++i)
-    if (!fixed[i]) {
-      EXPECT_NEAR(Lf[i], 0.0, 1e-9);
-    }
+  const double zone = 1.5 * radius + 2.0 * longest;
+  std::vector<int> centres{pose.source_vertex};
+  for (const auto& e : r.extremities) centres.push_back(e.vertex);
+  int checked = 0;
+  for (int i = 0; i < pose.mesh.num_vertices(); ++i) {
+    bool near = false;
+    for (int c : centres) near = near || (pose.mesh.V().row(i) - pose.mesh.V().row(c)).norm() <= zone;
+    if (near) continue;
+    EXPECT_NEAR(Lf[i], 0.0, 1e-9) << "vertex " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, pose.mesh.num_vertices() / 2);
 }
 
 TEST(HarmonicField, SecondComponentGetsNaNAndWarning) {
@@ -111,6 +120,43 @@ TEST(HarmonicField, ConstraintDiscsMakeTheFieldResolutionIndependent) {
   EXPECT_LT(disc, 0.05);
 }
 
+// Two discs of geodesic radius rho at the poles of the unit sphere: f is exactly
+// log(tan(theta / 2) / tan(rho / 2)) / log(tan((pi - rho) / 2) / tan(rho / 2)) at polar angle theta (the sphere is
+// conformal to the plane through tan(theta / 2)). On a sphere whose edges are longer than rho, each disc holds its
+// centre alone unless the mesh is refined there (HarmonicFieldOptions::constraint_max_edge).
+TEST(HarmonicField, DiscsOnACoarseSphereGiveTheExactField) {
+  const Mesh m = test::icosphere(3);  // edges about 0.14 long
+  int north = 0, south = 0;
+  m.V().col(1).maxCoeff(&north);
+  m.V().col(1).minCoeff(&south);
+  const Eigen::Vector3d pole = m.V().row(north).transpose();
+  auto worst_error = [&](double max_edge) {
+    HarmonicFieldOptions o;
+    o.constraint_radius = 0.03;  // rho = 0.03 sqrt(4 pi) = 0.106, under one edge
+    o.constraint_max_edge = max_edge;
+    const double rho = o.constraint_radius * std::sqrt(m.area());
+    Extremity e;
+    e.vertex = south;
+    e.value = 1.0;
+    const Eigen::VectorXd f = harmonic_function(m, mesh_operators(m).L, north, {e}, o);
+    auto exact = [&](double theta) {
+      return std::log(std::tan(theta / 2) / std::tan(rho / 2)) /
+             std::log(std::tan((M_PI - rho) / 2) / std::tan(rho / 2));
+    };
+    double worst = 0.0;
+    for (int i = 0; i < m.num_vertices(); ++i) {
+      const double theta = std::acos(std::clamp(pole.dot(m.V().row(i).transpose().normalized()), -1.0, 1.0));
+      if (theta < 2 * rho || theta > M_PI - 2 * rho) continue;
+      worst = std::max(worst, std::abs(f[i] - exact(theta)));
+    }
+    return worst;
+  };
+  const double unrefined = worst_error(0.0), refined = worst_error(0.5);
+  std::printf("worst |f - exact| away from the discs: unrefined %.4f, refined %.4f\n", unrefined, refined);
+  EXPECT_LT(refined, 0.03);
+  EXPECT_LT(refined, 0.5 * unrefined);
+}
+
 TEST(HarmonicField, BadInputThrows) {
   const Mesh m = test::icosphere(2);
   EXPECT_THROW(harmonic_field(m, -1), InvalidInput);
@@ -119,6 +165,9 @@ TEST(HarmonicField, BadInputThrows) {
   o.min_persistence = 2.0;
   EXPECT_THROW(harmonic_field(m, 0, o), InvalidInput);
   EXPECT_THROW(harmonic_function(m, mesh_operators(m).L, 0, {}), InvalidInput);
+  o = HarmonicFieldOptions();
+  o.constraint_max_edge = -1.0;
+  EXPECT_THROW(harmonic_field(m, 0, o), InvalidInput);
 }
 
 TEST(HarmonicField, SumnerHorseFeetAndTail) {

@@ -14,7 +14,10 @@
 // near it, so the field far away would depend on the mesh resolution h and most isovalues would crowd around
 // the constraints. Every constraint (the source in steps 1 and 4, the extremities in step 4) therefore holds
 // on the vertices within constraint_radius x sqrt(area) of its vertex (edge-path distance; at least the
-// vertex itself), which keeps f the same function of the surface whatever the triangulation. Inside a disc
+// vertex itself). In step 4 a mesh coarser than the discs is first refined around their centres
+// (constraint_max_edge), so that each disc holds rings of vertices and not its centre alone; this keeps f the
+// same function of the surface whatever the triangulation. (Step 1's disc is not refined: p only ranks the
+// extremities and sets their values, and refining it moved the cheburashka's joints; docs/benchmarks.md.) Inside a disc
 // the value moves by 1e-9 x (distance / radius) away from the centre's value, towards the outside values,
 // so the centre stays the unique extremum of f and the disc holds no spurious critical vertex.
 // Domain: the connected component holding the source. Vertices of other components (the wolf's eyes) get
@@ -47,6 +50,14 @@ struct HarmonicFieldOptions {
   double symmetry_tolerance = 0.05;
   // Radius of the constraint discs (fraction of sqrt(surface area)); 0 = single vertices as in the paper.
   double constraint_radius = 0.015;
+  // Longest edge left within 1.5 constraint radii of a disc's centre when f is solved (fraction of the radius;
+  // 0 = no refinement). Where the mesh is coarser, harmonic_function solves on a copy refined there
+  // (refine_near.h) and reads f back at the mesh's own vertices. A disc that holds its centre vertex alone acts
+  // as a point, and the field of a point depends on the spacing around it. Measured on the shared sets (seed 1,
+  // RMS difference of f between each pose as given and remeshed, docs/benchmarks.md): the wolf (5k vertices, the
+  // disc about one edge long) 0.061 -> 0.009, the Fox 0.032 -> 0.020, the lion 0.025 -> 0.020; the horse, finer
+  // already, 0.006-0.007 -> 0.007-0.009.
+  double constraint_max_edge = 0.5;
   HeatGeodesicOptions geodesic;
   CholeskySolverOptions solver;
 
@@ -95,7 +106,8 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
 
 // f with L f = 0, f(source) = 0, f(e.vertex) = e.value; values are used as given (normalise them first).
 // NaN outside the source's component. Throws InvalidInput when a constraint vertex is out of range or not
-// in the source's component.
+// in the source's component. `L` and `elimination_order` are the mesh's; where options.constraint_max_edge asks
+// for a refinement, the refined copy's own are built instead.
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
                                   const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options = {},
                                   const Eigen::VectorXi* elimination_order = nullptr);
