@@ -1,7 +1,9 @@
 // Local refinement: edges longer than `max_edge` whose midpoint lies within `reach` of one of the `centres` are
-// split at their midpoint, longest first, until none is left. Splitting an edge splits its one or two faces in
-// two, so the mesh stays conforming and keeps its surface (every new vertex lies on an old face), and the
-// longest-edge order keeps the angles of the split faces bounded (Rivara's bisection).
+// split at their midpoint, longest first, until none is left, by Rivara's longest-edge bisection: an edge is split
+// once it is the longest edge of each of its faces, and a face whose longest edge is another has that one split
+// first (so the refinement may reach a little beyond `reach`). Splitting an edge splits its one or two faces in
+// two, so the mesh stays conforming and keeps its surface (every new vertex lies on an old face), and the angles
+// stay bounded away from 0.
 //
 // Used to resolve the harmonic field's constraint discs where the mesh is coarser than them
 // (harmonic_field.h): a Dirichlet disc that holds only its centre vertex behaves like a point, whose field
