@@ -189,6 +189,12 @@ int main(int argc, char** argv) {
   harmonic->add_option("--symmetry-tolerance", h_opts.symmetry_tolerance,
                        "Relative geodesic-distance tolerance for shared boundary values")
       ->capture_default_str();
+  harmonic->add_option("--constraint-radius", h_opts.constraint_radius,
+                       "Radius of the constraint discs / sqrt(area); 0: single vertices")
+      ->capture_default_str();
+  harmonic->add_option("--constraint-max-edge", h_opts.constraint_max_edge,
+                       "Longest edge near a constraint disc when f is solved / disc radius (finer there); 0: off")
+      ->capture_default_str();
 
   // extract
   auto* extract = app.add_subcommand("extract", "Skeleton from several poses of one character (SPEC stages 1-7)");
@@ -207,6 +213,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   extract->add_option("--symmetry-tolerance", x_opts.harmonic.symmetry_tolerance,
                       "Relative tolerance for symmetric boundary values")
+      ->capture_default_str();
+  extract->add_option("--constraint-radius", x_opts.harmonic.constraint_radius,
+                      "Radius of the constraint discs / sqrt(area); 0: single vertices")
+      ->capture_default_str();
+  extract->add_option("--constraint-max-edge", x_opts.harmonic.constraint_max_edge,
+                      "Longest edge near a constraint disc when f is solved / disc radius (finer there); 0: off")
       ->capture_default_str();
   extract->add_option("--joint-threshold", x_opts.joint_threshold, "Fraction of the largest D a joint must reach")
       ->capture_default_str();
