@@ -48,15 +48,23 @@ void Mesh::build_topology() {
   const int nv = num_vertices();
   const int nf = num_faces();
 
-  // Edges: sort the 3F half-edges by their undirected key.
+  // Edges: sort the 3F half-edges by their undirected key (a * nv + b, a < b), then by half-edge: a counting sort
+  // by a, then each vertex's few half-edges by (b, half-edge), the same order as a sort of the pairs.
   std::vector<std::pair<int64_t, int>> half(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      int a = F_(f, k), b = F_(f, (k + 1) % 3);
-      if (a > b) std::swap(a, b);
-      half[3 * f + k] = {static_cast<int64_t>(a) * nv + b, 3 * f + k};
-    }
-  std::sort(half.begin(), half.end());
+  {
+    std::vector<int> start(nv + 1, 0);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) ++start[std::min(F_(f, k), F_(f, (k + 1) % 3)) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<int> pos(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        int a = F_(f, k), b = F_(f, (k + 1) % 3);
+        if (a > b) std::swap(a, b);
+        half[pos[a]++] = {static_cast<int64_t>(a) * nv + b, 3 * f + k};
+      }
+    for (int a = 0; a < nv; ++a) std::sort(half.begin() + start[a], half.begin() + start[a + 1]);
+  }
   std::vector<std::array<int, 2>> edges;
   std::vector<std::vector<int>> extra;  // faces beyond the second on non-manifold edges
   FE_.resize(nf, 3);
@@ -171,8 +179,10 @@ void Mesh::build_topology() {
   for (int v = 0; v < nv; ++v) {
     const int b = vf_offset_[v], c = vf_offset_[v + 1];
     if (c - b <= 1) continue;
-    std::unordered_map<int, int> local;
-    for (int i = b; i < c; ++i) local[vf_index_[i]] = i - b;
+    // The faces of v are few: their local index by a linear search.
+    const auto local = [&](int g) {
+      return static_cast<int>(std::find(vf_index_.begin() + b, vf_index_.begin() + c, g) - vf_index_.begin()) - b;
+    };
     UnionFind fan(c - b);
     for (int i = b; i < c; ++i) {
       const int f = vf_index_[i];
@@ -181,7 +191,7 @@ void Mesh::build_topology() {
         if (E_(e, 0) != v && E_(e, 1) != v) continue;
         for (int s = 0; s < 2; ++s) {
           const int g = EF_(e, s);
-          if (g >= 0 && g != f) fan.unite(i - b, local.at(g));
+          if (g >= 0 && g != f) fan.unite(i - b, local(g));
         }
       }
     }
