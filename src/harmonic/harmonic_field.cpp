@@ -215,7 +215,6 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
   return kept;
 }
 
-
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,
                                   const std::vector<Extremity>& constraints, const HarmonicFieldOptions& options,
                                   const Eigen::VectorXi* elimination_order) {

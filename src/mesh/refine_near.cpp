@@ -43,7 +43,8 @@ RefinedMesh refine_near(const Mesh& mesh, const std::vector<int>& centres, doubl
   std::unordered_map<std::uint64_t, std::vector<int>> faces_of;
   auto faces_of_edge = [&](int a, int b) -> std::vector<int>& {
     auto [it, inserted] = faces_of.try_emplace(edge_key(a, b));
-    if (inserted)  // a and b are input vertices: every edge at a new vertex is registered when it is made
+    // Only an input edge can be missing (every edge at a new vertex is registered when it is made).
+    if (inserted && a < mesh.num_vertices() && b < mesh.num_vertices())
       for (int k = mesh.vf_offset()[a]; k < mesh.vf_offset()[a + 1]; ++k) {
         const int f = mesh.vf_index()[k];
         const auto has = [&](int x) { return F[f][0] == x || F[f][1] == x || F[f][2] == x; };
@@ -70,12 +71,10 @@ RefinedMesh refine_near(const Mesh& mesh, const std::vector<int>& centres, doubl
           const int u = F[f][k], w = F[f][(k + 1) % 3];
           if (longer(u, w, la, lb)) la = u, lb = w;
         }
-        if (la != a || lb != b) {
-          if (!(la == b && lb == a)) {
-            split(la, lb);
-            again = true;
-            break;
-          }
+        if (edge_key(la, lb) != edge_key(a, b)) {
+          split(la, lb);
+          again = true;
+          break;
         }
       }
     }
