@@ -29,13 +29,17 @@ RefinedMesh refine_near(const Mesh& mesh, const std::vector<int>& centres, doubl
   std::vector<Eigen::Vector3i> F(mesh.num_faces());
   for (int f = 0; f < mesh.num_faces(); ++f) F[f] = mesh.F().row(f).transpose();
 
-  auto near = [&](const Eigen::Vector3d& x) {
-    for (const auto& c : C)
-      if ((x - c).squaredNorm() <= reach * reach) return true;
+  // An edge is near when it passes within reach of a centre: the centre's own edges always are, however long.
+  auto near = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+    const Eigen::Vector3d d = q - p;
+    for (const auto& c : C) {
+      const double t = std::clamp((c - p).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+      if ((p + t * d - c).squaredNorm() <= reach * reach) return true;
+    }
     return false;
   };
   auto wants_split = [&](int a, int b) {
-    return (V[a] - V[b]).squaredNorm() > max_edge * max_edge && near(0.5 * (V[a] + V[b]));
+    return (V[a] - V[b]).squaredNorm() > max_edge * max_edge && near(V[a], V[b]);
   };
 
   // Faces per edge, filled lazily: an edge no split has touched still has the input's faces. An empty list marks

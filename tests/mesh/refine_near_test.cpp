@@ -66,6 +66,25 @@ TEST(RefineNear, KeepsTheSurfaceAndShortensOnlyTheEdgesNearTheCentres) {
   EXPECT_GT(smallest * 180.0 / M_PI, 15.0);
 }
 
+// Edges much longer than the reach still pass through it: the centre's own edges are refined whatever their length.
+TEST(RefineNear, EdgesLongerThanTheReachAreRefinedToo) {
+  const Mesh m = test::icosphere(1);  // edges about 0.6 long, midpoints 0.3 from their ends
+  const double reach = 0.1, max_edge = 0.05;
+  const RefinedMesh r = refine_near(m, {0}, reach, max_edge);
+  ASSERT_GT(r.added, 0);
+  const Eigen::Vector3d c = m.V().row(0).transpose();
+  int near = 0;
+  for (int e = 0; e < r.mesh.num_edges(); ++e) {
+    const Eigen::Vector3d p = r.mesh.V().row(r.mesh.E()(e, 0)), q = r.mesh.V().row(r.mesh.E()(e, 1));
+    const double t = std::clamp((c - p).dot(q - p) / (q - p).squaredNorm(), 0.0, 1.0);
+    if ((p + t * (q - p) - c).norm() > reach) continue;
+    ++near;
+    EXPECT_LE((p - q).norm(), max_edge * (1 + 1e-12)) << "edge " << e;
+  }
+  EXPECT_GE(near, 12);
+  EXPECT_NEAR(r.mesh.area(), m.area(), 1e-12 * m.area());
+}
+
 TEST(RefineNear, FineEnoughMeshIsReturnedUnchanged) {
   const Mesh m = test::icosphere(2);
   const RefinedMesh r = refine_near(m, {0}, 0.5, 1.0);

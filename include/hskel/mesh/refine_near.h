@@ -1,4 +1,4 @@
-// Local refinement: edges longer than `max_edge` whose midpoint lies within `reach` of one of the `centres` are
+// Local refinement: edges longer than `max_edge` that pass within `reach` of one of the `centres` are
 // split at their midpoint, longest first, until none is left, by Rivara's longest-edge bisection: an edge is split
 // once it is the longest edge of each of its faces, and a face whose longest edge is another has that one split
 // first (so the refinement may reach a little beyond `reach`). Splitting an edge splits its one or two faces in
@@ -26,7 +26,7 @@ struct RefinedMesh {
 };
 
 // centres  vertex indices of `mesh`
-// reach    distance from a centre (straight line) within which edges are refined
+// reach    distance from a centre (straight line, to the closest point of an edge) within which edges are refined
 // max_edge longest edge left there; must be > 0
 // Throws InvalidInput for a centre out of range or a non-positive max_edge. Returns the input unchanged
 // (added = 0) when no edge needs splitting.
