@@ -55,7 +55,7 @@ struct HarmonicFieldOptions {
   // (refine_near.h) and reads f back at the mesh's own vertices. A disc that holds its centre vertex alone acts
   // as a point, and the field of a point depends on the spacing around it. Measured on the shared sets (seed 1,
   // RMS difference of f between each pose as given and remeshed, docs/benchmarks.md): the wolf (5k vertices, the
-  // disc about one edge long) 0.061 -> 0.009, the Fox 0.032 -> 0.020, the lion 0.025 -> 0.020; the horse, finer
+  // disc about one edge long) 0.061 -> 0.009, the Fox 0.032 -> 0.020, the lion 0.025 -> 0.019; the horse, finer
   // already, 0.006-0.007 -> 0.007-0.009.
   double constraint_max_edge = 0.5;
   HeatGeodesicOptions geodesic;
