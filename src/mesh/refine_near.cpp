@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "hskel/core/error.h"
+#include "hskel/eval/skeleton_metrics.h"
 
 namespace hskel {
 namespace {
@@ -31,11 +32,8 @@ RefinedMesh refine_near(const Mesh& mesh, const std::vector<int>& centres, doubl
 
   // An edge is near when it passes within reach of a centre: the centre's own edges always are, however long.
   auto near = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-    const Eigen::Vector3d d = q - p;
-    for (const auto& c : C) {
-      const double t = std::clamp((c - p).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-      if ((p + t * d - c).squaredNorm() <= reach * reach) return true;
-    }
+    for (const auto& c : C)
+      if (point_segment_distance(c, p, q) <= reach) return true;
     return false;
   };
   auto wants_split = [&](int a, int b) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "hskel/core/error.h"
+#include "hskel/eval/skeleton_metrics.h"
 #include "test_support.h"
 
 namespace hskel {
@@ -76,8 +77,7 @@ TEST(RefineNear, EdgesLongerThanTheReachAreRefinedToo) {
   int near = 0;
   for (int e = 0; e < r.mesh.num_edges(); ++e) {
     const Eigen::Vector3d p = r.mesh.V().row(r.mesh.E()(e, 0)), q = r.mesh.V().row(r.mesh.E()(e, 1));
-    const double t = std::clamp((c - p).dot(q - p) / (q - p).squaredNorm(), 0.0, 1.0);
-    if ((p + t * (q - p) - c).norm() > reach) continue;
+    if (point_segment_distance(c, p, q) > reach) continue;
     ++near;
     EXPECT_LE((p - q).norm(), max_edge * (1 + 1e-12)) << "edge " << e;
   }
