@@ -502,32 +502,27 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       saddle_of[b] = all[all.size() / 2];
     }
     std::vector<std::vector<Isocurve>> source_sections(N);
+    std::vector<std::vector<int>> limb_start(NB, std::vector<int>(N, 0));  // [branch][pose]: the saddle's section
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs) {
         const Eigen::VectorXd& d = extremity_distance(k, keep[b][0]);
-        // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there.
+        // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there
+        // (limb_section_ends, below, once every pose has its sections).
         const double saddle = saddle_of[b];
         const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
         std::vector<Isocurve> sec = limb_sections(*poses[k], d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
                                                   geo[k].ops.gaussian_curvature);
-        int present = 0;  // sections up to the first empty one (past the far end of the surface)
-        while (present < static_cast<int>(sec.size()) && sec[present].length > 0.0) ++present;
-        auto radius = [&](int j) {  // mean over +-2 sections
-          double sum = 0.0;
-          int n = 0;
-          for (int i = std::max(0, j - 2); i <= std::min(present - 1, j + 2); ++i) sum += sec[i].length, ++n;
-          return n > 0 ? sum / n / (2.0 * M_PI) : 0.0;
-        };
-        int end = std::min(at_saddle, present);
-        const double r0 = radius(end - 1);
-        while (end < present && radius(end) <= (1.0 + options.limb_growth) * r0) ++end;
-        sec.resize(end);
+        limb_start[b][k] = at_saddle;
         sections[b][k] = std::move(sec);
       }
       // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
       source_sections[k] = limb_sections(*poses[k], source_distance(k), step,
                                          static_cast<int>(0.1 / options.limb_section_step));
     });
+    for (int b : limbs) {
+      const std::vector<int> ends = limb_section_ends(sections[b], limb_start[b], options.limb_growth);
+      for (int k = 0; k < N; ++k) sections[b][k].resize(ends[k]);
+    }
     for (int b : limbs) {
       size_t count = sections[b][R].size();
       for (int k = 0; k < N; ++k) count = std::min(count, sections[b][k].size());

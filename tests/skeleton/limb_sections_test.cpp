@@ -113,12 +113,48 @@ TEST(LimbSections, PastTheFarEndSectionsAreEmpty) {
   EXPECT_EQ(s[39].length, 0.0);
 }
 
+// Sections of given radii (length 2 pi r; 0: past the far end).
+std::vector<Isocurve> sections_of_radius(const std::vector<double>& radius) {
+  std::vector<Isocurve> s(radius.size());
+  for (size_t j = 0; j < radius.size(); ++j) s[j].length = 2.0 * M_PI * radius[j];
+  return s;
+}
+
+// A limb of radius 0.05 up to section 40 that then widens into the body by 10% of that a section: with growth
+// 0.25 it ends where the mean radius over +-2 sections passes 0.0625, at section 42. One pose whose sections at
+// the saddle (start 30) are thinner (0.035, a loop around one finger of a hand) would end at 33 against its own
+// radius there; against the poses' median it ends with the others.
+TEST(LimbSections, OnePosesThinLoopAtTheSaddleDoesNotEndItsLimbEarly) {
+  std::vector<double> clean(60);
+  for (int j = 0; j < 60; ++j) clean[j] = j < 40 ? 0.05 : 0.05 * (1.0 + 0.1 * (j - 39));
+  std::vector<double> thin = clean;
+  for (int j = 25; j <= 30; ++j) thin[j] = 0.035;
+  std::vector<std::vector<Isocurve>> poses;
+  for (int k = 0; k < 5; ++k) poses.push_back(sections_of_radius(k == 3 ? thin : clean));
+  const std::vector<int> ends = limb_section_ends(poses, std::vector<int>(5, 30), 0.25);
+  ASSERT_EQ(ends.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(ends[k], 42) << "pose " << k;
+  // Alone, the thin pose ends against its own radius at the saddle.
+  EXPECT_EQ(limb_section_ends({poses[3]}, {30}, 0.25)[0], 33);
+}
+
+TEST(LimbSections, SectionEndsStayWithinThePosesSections) {
+  std::vector<double> radius(60, 0.05);
+  for (int j = 35; j < 60; ++j) radius[j] = 0.0;  // the surface ends after 35 sections
+  const std::vector<int> ends = limb_section_ends({sections_of_radius(radius)}, {50}, 0.25);
+  EXPECT_EQ(ends[0], 35);
+  std::vector<double> wide(60, 0.05);
+  EXPECT_EQ(limb_section_ends({sections_of_radius(wide)}, {30}, 0.25)[0], 60);  // never wider: every section
+}
+
 TEST(LimbSections, InvalidArgumentsThrow) {
   const CapsuleSections& c = capsule_sections();
   const Eigen::VectorXd d = Eigen::VectorXd::Zero(c.mesh.num_vertices());
   EXPECT_THROW(limb_sections(c.mesh, d, 0.0, 10), InvalidInput);
   EXPECT_THROW(limb_sections(c.mesh, d, 0.1, -1), InvalidInput);
   EXPECT_THROW(limb_sections(c.mesh, Eigen::VectorXd::Zero(3), 0.1, 10), InvalidInput);
+  EXPECT_THROW(limb_section_ends({{}, {}}, {0}, 0.25), InvalidInput);
+  EXPECT_THROW(limb_section_ends({{}}, {0}, -0.1), InvalidInput);
 }
 
 }  // namespace

@@ -53,6 +53,10 @@ struct ExtractOptions {
   // remeshing seeds 1-3 (docs/benchmarks.md, eighth session), 0 -> 1.5: mean triangulation invariance of the ten
   // real sets 0.0117 -> 0.0110, synthetic figure 0.0021 -> 0.0013.
   double limb_saddle_offset = 1.5;
+  // The radius there is the median over the poses of each one's (limb_section_ends in limb_sections.h), not each
+  // pose's own. Measured over remeshing seeds 1-5 (docs/benchmarks.md, sixteenth session): the synthetic figure's
+  // CD-J2J 0.0115 / 0.0124 -> 0.0095 / 0.0095 as given / remeshed, the cheburashka's triangulation invariance
+  // 0.0105 -> 0.0094, the mean of the ten real sets 0.0071 -> 0.0070.
   double limb_growth = 0.25;
   // Joint detection along each branch, parameterised by arc length s (the path of isocurve centres on the
   // reference) in units of sqrt(area), so that it depends neither on how f spreads its levels nor on the
