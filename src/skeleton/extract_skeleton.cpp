@@ -501,28 +501,31 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
       saddle_of[b] = all[all.size() / 2];
     }
+    // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there, which
+    // limb_section_ends takes from every pose. The sections' lengths come first (up to twice the saddle's
+    // distance), then the sections themselves up to each pose's end: holding every pose's sections that far
+    // raised horse-16's peak memory from 222 to 273 MB.
     std::vector<std::vector<Isocurve>> source_sections(N);
-    std::vector<std::vector<int>> limb_start(NB, std::vector<int>(N, 0));  // [branch][pose]: the saddle's section
+    std::vector<int> at_saddle(NB, 0);
+    for (int b : limbs)
+      at_saddle[b] = std::isfinite(saddle_of[b]) ? static_cast<int>(std::floor(saddle_of[b] / step)) : 0;
+    std::vector<std::vector<std::vector<double>>> lengths(NB, std::vector<std::vector<double>>(N));
     parallel_for(N, options.threads, [&](int k) {
-      for (int b : limbs) {
-        const Eigen::VectorXd& d = extremity_distance(k, keep[b][0]);
-        // Past the saddle while the limb stays a limb: sections within limb_growth of the radius there
-        // (limb_section_ends, below, once every pose has its sections).
-        const double saddle = saddle_of[b];
-        const int at_saddle = std::isfinite(saddle) ? static_cast<int>(std::floor(saddle / step)) : 0;
-        std::vector<Isocurve> sec = limb_sections(*poses[k], d, step, 2 * at_saddle, geo[k].ops.mean_curvature,
-                                                  geo[k].ops.gaussian_curvature);
-        limb_start[b][k] = at_saddle;
-        sections[b][k] = std::move(sec);
-      }
+      for (int b : limbs)
+        for (const Isocurve& c : limb_sections(*poses[k], extremity_distance(k, keep[b][0]), step, 2 * at_saddle[b]))
+          lengths[b][k].push_back(c.length);
       // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
       source_sections[k] = limb_sections(*poses[k], source_distance(k), step,
                                          static_cast<int>(0.1 / options.limb_section_step));
     });
-    for (int b : limbs) {
-      const std::vector<int> ends = limb_section_ends(sections[b], limb_start[b], options.limb_growth);
-      for (int k = 0; k < N; ++k) sections[b][k].resize(ends[k]);
-    }
+    std::vector<std::vector<int>> ends(NB);
+    for (int b : limbs) ends[b] = limb_section_ends(lengths[b], std::vector<int>(N, at_saddle[b]), options.limb_growth);
+    lengths.clear();
+    parallel_for(N, options.threads, [&](int k) {
+      for (int b : limbs)
+        sections[b][k] = limb_sections(*poses[k], extremity_distance(k, keep[b][0]), step, ends[b][k],
+                                       geo[k].ops.mean_curvature, geo[k].ops.gaussian_curvature);
+    });
     for (int b : limbs) {
       size_t count = sections[b][R].size();
       for (int k = 0; k < N; ++k) count = std::min(count, sections[b][k].size());

@@ -57,23 +57,23 @@ int cap_section(const std::vector<Isocurve>& sections, double step) {
   return n;
 }
 
-std::vector<int> limb_section_ends(const std::vector<std::vector<Isocurve>>& sections, const std::vector<int>& start,
+std::vector<int> limb_section_ends(const std::vector<std::vector<double>>& lengths, const std::vector<int>& start,
                                    double growth) {
-  if (sections.size() != start.size())
-    throw InvalidInput("limb_section_ends: " + std::to_string(sections.size()) + " poses of sections and " +
+  if (lengths.size() != start.size())
+    throw InvalidInput("limb_section_ends: " + std::to_string(lengths.size()) + " poses of sections and " +
                        std::to_string(start.size()) + " starts");
   if (!(growth >= 0.0)) throw InvalidInput("limb_section_ends: growth must be >= 0");
-  const size_t n = sections.size();
+  const size_t n = lengths.size();
   std::vector<int> present(n, 0), first(n, 0);  // non-empty sections; where the growth test starts
   for (size_t k = 0; k < n; ++k) {
-    const auto& sec = sections[k];
-    while (present[k] < static_cast<int>(sec.size()) && sec[present[k]].length > 0.0) ++present[k];
+    const auto& len = lengths[k];
+    while (present[k] < static_cast<int>(len.size()) && len[present[k]] > 0.0) ++present[k];
     first[k] = std::clamp(start[k], 0, present[k]);
   }
   auto radius = [&](size_t k, int j) {  // mean over +-2 sections
     double sum = 0.0;
     int count = 0;
-    for (int i = std::max(0, j - 2); i <= std::min(present[k] - 1, j + 2); ++i) sum += sections[k][i].length, ++count;
+    for (int i = std::max(0, j - 2); i <= std::min(present[k] - 1, j + 2); ++i) sum += lengths[k][i], ++count;
     return count > 0 ? sum / count / (2.0 * M_PI) : 0.0;
   };
   std::vector<int> ends(n, 0);

@@ -113,10 +113,10 @@ TEST(LimbSections, PastTheFarEndSectionsAreEmpty) {
   EXPECT_EQ(s[39].length, 0.0);
 }
 
-// Sections of given radii (length 2 pi r; 0: past the far end).
-std::vector<Isocurve> sections_of_radius(const std::vector<double>& radius) {
-  std::vector<Isocurve> s(radius.size());
-  for (size_t j = 0; j < radius.size(); ++j) s[j].length = 2.0 * M_PI * radius[j];
+// The lengths of sections of given radii (2 pi r; 0: past the far end).
+std::vector<double> sections_of_radius(const std::vector<double>& radius) {
+  std::vector<double> s(radius.size());
+  for (size_t j = 0; j < radius.size(); ++j) s[j] = 2.0 * M_PI * radius[j];
   return s;
 }
 
@@ -129,7 +129,7 @@ TEST(LimbSections, OnePosesThinLoopAtTheSaddleDoesNotEndItsLimbEarly) {
   for (int j = 0; j < 60; ++j) clean[j] = j < 40 ? 0.05 : 0.05 * (1.0 + 0.1 * (j - 39));
   std::vector<double> thin = clean;
   for (int j = 25; j <= 30; ++j) thin[j] = 0.035;
-  std::vector<std::vector<Isocurve>> poses;
+  std::vector<std::vector<double>> poses;
   for (int k = 0; k < 5; ++k) poses.push_back(sections_of_radius(k == 3 ? thin : clean));
   const std::vector<int> ends = limb_section_ends(poses, std::vector<int>(5, 30), 0.25);
   ASSERT_EQ(ends.size(), 5u);

@@ -39,16 +39,16 @@ std::vector<Isocurve> limb_sections(const Mesh& mesh, const Eigen::VectorXd& tip
 // its nose peaks at 0.99), the one nearest; sections.size() when there is none.
 int cap_section(const std::vector<Isocurve>& sections, double step);
 
-// Where each pose's limb sections end, at the body: sections[k] are pose k's sections of one limb (from
-// limb_sections(); they end at the first empty one), start[k] the first section past the limb's split saddle in
-// pose k. From start[k] on, the sections are the limb's while their radius (length / 2 pi, the mean over +-2
-// sections) stays within (1 + growth) of the limb's radius at the saddle: the median over the poses of their
-// radius at section start[k] - 1, the same material loop in every pose. result[k] is the number of pose k's
-// sections that are the limb's (at least min(start[k], its non-empty sections)). A single pose's radius at the
+// Where each pose's limb sections end, at the body: lengths[k] are the lengths of pose k's sections of one limb
+// (from limb_sections(); they end at the first of length 0), start[k] the first section past the limb's split
+// saddle in pose k. From start[k] on, the sections are the limb's while their radius (length / 2 pi, the mean
+// over +-2 sections) stays within (1 + growth) of the limb's radius at the saddle: the median over the poses of
+// their radius at section start[k] - 1, the same material loop in every pose. result[k] is the number of pose
+// k's sections that are the limb's (at least min(start[k], its non-empty sections)). A single pose's radius at the
 // saddle would let that pose's own noise end the limb: a remeshed cheburashka hand whose tip lay on another
 // finger had its sections at the saddle around that finger, radius 0.036 against 0.044, and ended 29 sections
 // from the tip where the other poses ended at 34-43. Throws InvalidInput when the sizes differ or growth < 0.
-std::vector<int> limb_section_ends(const std::vector<std::vector<Isocurve>>& sections, const std::vector<int>& start,
+std::vector<int> limb_section_ends(const std::vector<std::vector<double>>& lengths, const std::vector<int>& start,
                                    double growth);
 
 // A per-vertex field interpolated at a curve's points (linearly along their edges): the mean and the largest
