@@ -122,8 +122,8 @@ std::vector<double> sections_of_radius(const std::vector<double>& radius) {
 
 // A limb of radius 0.05 up to section 40 that then widens into the body by 10% of that a section: with growth
 // 0.25 it ends where the mean radius over +-2 sections passes 0.0625, at section 42. One pose whose sections at
-// the saddle (start 30) are thinner (0.035, a loop around one finger of a hand) would end at 33 against its own
-// radius there; against the poses' median it ends with the others.
+// the saddle (start 30) are thinner (0.035: a hand's sections measured from another finger's tip) would end at 33
+// against its own radius there; against the poses' median it ends with the others.
 TEST(LimbSections, OnePosesThinLoopAtTheSaddleDoesNotEndItsLimbEarly) {
   std::vector<double> clean(60);
   for (int j = 0; j < 60; ++j) clean[j] = j < 40 ? 0.05 : 0.05 * (1.0 + 0.1 * (j - 39));

@@ -45,9 +45,10 @@ int cap_section(const std::vector<Isocurve>& sections, double step);
 // over +-2 sections) stays within (1 + growth) of the limb's radius at the saddle: the median over the poses of
 // their radius at section start[k] - 1, the same material loop in every pose. result[k] is the number of pose
 // k's sections that are the limb's (at least min(start[k], its non-empty sections)). A single pose's radius at the
-// saddle would let that pose's own noise end the limb: a remeshed cheburashka hand whose tip lay on another
-// finger had its sections at the saddle around that finger, radius 0.036 against 0.044, and ended 29 sections
-// from the tip where the other poses ended at 34-43. Throws InvalidInput when the sizes differ or growth < 0.
+// saddle would let that pose's own noise end the limb: on two remeshed cheburashka poses whose hand tip lay on
+// another finger, the sections from that tip were narrower at the saddle (radius 0.036 against 0.044) and ended 29
+// sections from the tip where the other poses ended at 34-43. Throws InvalidInput when the sizes differ or
+// growth < 0.
 std::vector<int> limb_section_ends(const std::vector<std::vector<double>>& lengths, const std::vector<int>& start,
                                    double growth);
 
