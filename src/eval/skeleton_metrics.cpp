@@ -57,13 +57,6 @@ Skeleton skeleton_from_parents(const Eigen::MatrixX3d& joints, const std::vector
   return s;
 }
 
-double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 double chamfer_joint_to_joint(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B) {
   return 0.5 * (mean_nearest(A, B) + mean_nearest(B, A));
 }

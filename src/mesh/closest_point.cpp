@@ -1,5 +1,6 @@
 #include "hskel/mesh/closest_point.h"
 
+#include <algorithm>
 #include <limits>
 #include <nanoflann.hpp>
 #include <vector>
@@ -24,6 +25,13 @@ int ClosestPointQuery::nearest_vertex(const Eigen::Vector3d& p) const {
   double d2 = 0.0;
   impl_->tree.query(p.data(), 1, &idx, &d2);
   return static_cast<int>(idx);
+}
+
+double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.5.

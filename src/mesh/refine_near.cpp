@@ -6,7 +6,7 @@
 #include <unordered_map>
 
 #include "hskel/core/error.h"
-#include "hskel/eval/skeleton_metrics.h"
+#include "hskel/mesh/closest_point.h"
 
 namespace hskel {
 namespace {

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "hskel/core/error.h"
+#include "hskel/mesh/closest_point.h"
 #include "hskel/synth/marching_tetrahedra.h"
 
 namespace hskel {
@@ -30,13 +31,6 @@ double deg(double d) { return d * kPi / 180.0; }
 // Uniform in [0, 1) from the raw 32-bit output: std::uniform_real_distribution is not specified exactly,
 // and the figure must be the same on every standard library.
 double uniform(std::mt19937& rng) { return static_cast<double>(rng()) / 4294967296.0; }
-
-double point_segment_distance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (x - (a + t * ab)).norm();
-}
 
 // Closest distance between segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision Detection, 5.1.9).
 double segment_segment_distance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,

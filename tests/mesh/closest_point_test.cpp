@@ -15,6 +15,15 @@ TEST(ClosestPoint, TriangleRegions) {
   EXPECT_TRUE(closest_point_on_triangle({1, 1, 0}, a, b, c).isApprox(Eigen::Vector3d(0, 0.5, 0.5)));
 }
 
+TEST(ClosestPoint, PointSegmentDistance) {
+  const Eigen::Vector3d a(0, 0, 0), b(2, 0, 0);
+  EXPECT_NEAR(point_segment_distance({1, 3, 4}, a, b), 5.0, 1e-15);   // beside the segment
+  EXPECT_NEAR(point_segment_distance({-3, 4, 0}, a, b), 5.0, 1e-15);  // beyond a
+  EXPECT_NEAR(point_segment_distance({5, 0, 4}, a, b), 5.0, 1e-15);   // beyond b
+  EXPECT_NEAR(point_segment_distance({1, 0, 0}, a, b), 0.0, 1e-15);   // on it
+  EXPECT_NEAR(point_segment_distance({3, 4, 0}, a, a), 5.0, 1e-15);   // a point
+}
+
 TEST(ClosestPoint, PointsNearSphereProjectRadially) {
   const Mesh m = test::icosphere(4);
   const ClosestPointQuery q(m);

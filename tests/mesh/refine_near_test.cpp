@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "hskel/core/error.h"
-#include "hskel/eval/skeleton_metrics.h"
+#include "hskel/mesh/closest_point.h"
 #include "test_support.h"
 
 namespace hskel {

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "hskel/mesh/closest_point.h"  // point_segment_distance
+
 namespace hskel {
 
 struct Skeleton {
@@ -24,9 +26,6 @@ Skeleton skeleton_from_parents(const Eigen::MatrixX3d& joints, const std::vector
 double chamfer_joint_to_joint(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B);
 double chamfer_joint_to_bone(const Skeleton& A, const Skeleton& B);
 double chamfer_bone_to_bone(const Skeleton& A, const Skeleton& B, double bone_sample_step);
-
-// Distance from p to segment [a, b].
-double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 struct JointMatching {
   std::vector<std::pair<int, int>> pairs;  // (predicted, truth) accepted pairs

@@ -2,7 +2,7 @@
 // another (remeshing invariance tests, snapping a 3-D source point to the surface, evaluation).
 // Queries use a kd-tree over the vertices (nanoflann): the triangles around the k nearest vertices are
 // searched, which is exact for query points on or near the surface (closer than the local edge length)
-// and a good approximation farther away.
+// and a good approximation farther away. Also the closest-point primitives: on a triangle, on a segment.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,6 +37,9 @@ class ClosestPointQuery {
   const Mesh* mesh_;
   int k_;
 };
+
+// Distance from p to the segment [a, b] (to a when the segment is a point).
+double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 // Closest point of triangle (a, b, c) to p; returns the barycentric coordinates.
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
