@@ -13,6 +13,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/core/parallel_for.h"
+#include "hskel/geometry/heat_smooth.h"
 #include "hskel/reeb/level_sets.h"
 #include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/correct_source_side.h"
@@ -180,6 +181,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(end_margin_taper >= 0.0 && end_margin_taper <= end_margin))
     return fail("end_margin_taper must be in [0, end_margin]");
   if (curvature_outlier_poses < 0) return fail("curvature_outlier_poses must be >= 0");
+  if (!(curvature_smoothing >= 0.0 && std::isfinite(curvature_smoothing)))
+    return fail("curvature_smoothing must be finite and >= 0");
   if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
   if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
     return fail("articulation_window and articulation_scale_degrees must be > 0");
@@ -359,10 +362,17 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // 4. Reeb graphs, trees, topological filter.
   t0 = Clock::now();
+  // The mean curvature that D compares (∫H dl over each isocurve), smoothed at curvature_smoothing x sqrt(area).
+  std::vector<Eigen::VectorXd> smoothed_H(N);
+  parallel_for(N, options.threads, [&](int k) {
+    const double scale = options.curvature_smoothing * std::sqrt(geo[k].area);
+    smoothed_H[k] = heat_smooth(geo[k].ops.L, geo[k].ops.vertex_area, geo[k].ops.mean_curvature, scale * scale,
+                                &geo[k].ops.elimination_order);
+  });
   res.reeb.resize(N);
   std::vector<SkeletonTree> trees(N);
   parallel_for(N, options.threads, [&](int k) {
-    res.reeb[k] = reeb_graph(*poses[k], res.f[k], geo[k].ops.mean_curvature, geo[k].ops.gaussian_curvature,
+    res.reeb[k] = reeb_graph(*poses[k], res.f[k], smoothed_H[k], geo[k].ops.gaussian_curvature,
                              options.reeb);
     const ReebGraph& g = res.reeb[k];
     res.poses[k].reeb_nodes = static_cast<int>(g.nodes.size());
@@ -524,7 +534,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs)
         sections[b][k] = limb_sections(*poses[k], extremity_distance(k, keep[b][0]), step, ends[b][k],
-                                       geo[k].ops.mean_curvature, geo[k].ops.gaussian_curvature);
+                                       smoothed_H[k], geo[k].ops.gaussian_curvature);
     });
     for (int b : limbs) {
       size_t count = sections[b][R].size();

@@ -237,6 +237,32 @@ TEST(ExtractSkeleton, LimbSectionsStartAtTheSamePlaceOnAFinerMeshing) {
   EXPECT_LT(cd, 0.004);
 }
 
+TEST(ExtractSkeleton, SmoothedCurvatureSeparatesJointsFromTriangulationNoise) {
+  // The figure's poses are meshed independently, so the per-vertex mean curvature of corresponding isocurves differs
+  // by the meshes' noise even where the figure is rigid; smoothed at a fixed scale (curvature_smoothing) part of that
+  // noise goes, while the bends at the joints stay: the median of D over every isocurve drops, and more than its
+  // largest value does (measured: median 0.263 -> 0.200, largest 3.59 -> 3.03).
+  const ExtractionRun& run = default_run();
+  std::vector<const Mesh*> poses;
+  for (const auto& p : run.fig.poses) poses.push_back(&p.mesh);
+  ExtractOptions raw;
+  raw.curvature_smoothing = 0.0;
+  const ExtractResult r = extract_skeleton(poses, run.fig.poses[0].source_vertex, raw);
+  auto median_and_max = [](const ExtractResult& e) {
+    std::vector<double> d;
+    for (const auto& profile : e.branch_profile)
+      for (const auto& s : profile) d.push_back(s.D);
+    std::sort(d.begin(), d.end());
+    return std::make_pair(d[d.size() / 2], d.back());
+  };
+  const auto [median_raw, max_raw] = median_and_max(r);
+  const auto [median_smooth, max_smooth] = median_and_max(run.result);
+  std::printf("D per vertex: median %.4f, largest %.4f; smoothed: median %.4f, largest %.4f\n", median_raw, max_raw,
+              median_smooth, max_smooth);
+  EXPECT_LT(median_smooth, 0.85 * median_raw);
+  EXPECT_GT(max_smooth / median_smooth, 1.05 * max_raw / median_raw);
+}
+
 TEST(ExtractSkeleton, TimingsReported) {
   const ExtractTimings& t = default_run().result.timings;
   EXPECT_GT(t.harmonic, 0.0);
@@ -354,7 +380,9 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   // The cheburashka's arms bend within two local radii of their hands, where the articulation change had no
   // window towards the hand; D alone found a joint there on some triangulations and not on others. With the
   // shorter window towards a limb's tip (ExtractOptions::articulation_tip_window) each arm gets it as given:
-  // shoulder and that joint, against the shoulder alone with full windows. Feet and ears keep one joint.
+  // shoulder and that joint, against the shoulder alone with full windows and the per-vertex mean curvature (the
+  // smoothed curvature, ExtractOptions::curvature_smoothing, finds the joint with full windows too: both runs
+  // below get it). Feet and ears keep one joint.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
@@ -380,7 +408,10 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   const ExtractResult now = extract_skeleton(poses, d.source_vertex);
   ExtractOptions full;
   full.articulation_tip_window = 1.0;
+  ExtractOptions full_smoothed = full;
+  full.curvature_smoothing = 0.0;
   const ExtractResult before = extract_skeleton(poses, d.source_vertex, full);
+  const ExtractResult smoothed = extract_skeleton(poses, d.source_vertex, full_smoothed);
   int hands = 0;
   for (const auto& [tip, n] : chain_joints(now)) {
     if (is_hand(now, tip)) {
@@ -393,7 +424,12 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   EXPECT_EQ(hands, 2);
   for (const auto& [tip, n] : chain_joints(before)) {
     if (is_hand(before, tip)) {
-      EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows";
+      EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows, per-vertex curvature";
+    }
+  }
+  for (const auto& [tip, n] : chain_joints(smoothed)) {
+    if (is_hand(smoothed, tip)) {
+      EXPECT_EQ(n, 2) << "hand tip " << tip << " with full windows, smoothed curvature";
     }
   }
 }

@@ -84,6 +84,15 @@ struct ExtractOptions {
   // than 0.0002), synthetic figure 0.0012 -> 0.0015; CD-J2J against truth equal or lower (Fox 0.0401 -> 0.0391,
   // synthetic 0.0123 -> 0.0116).
   int curvature_outlier_poses = 1;
+  // D compares the mean curvature H smoothed by one implicit heat step at the scale curvature_smoothing x
+  // sqrt(area) (heat_smooth.h; 0: the per-vertex H). The discrete H carries noise at the mesh's own scale: poses
+  // sharing one triangulation share it, and their D is nearly free of it, but poses of their own triangulations
+  // do not (measured on the cow's three poses, benchmark seed 1: the median D over all isocurves 0.0007 as given,
+  // 0.011 remeshed). Measured over the benchmark's seeds 1-5 (docs/benchmarks.md, seventeenth session), 0 -> 0.01:
+  // mean triangulation invariance of the ten real sets 0.0070 -> 0.0067 (samba 0.0069 -> 0.0052, horse-gallop
+  // 0.0045 -> 0.0039, wolf 0.0084 -> 0.0077; cheburashka 0.0094 -> 0.0096, synthetic figure 0.0010 -> 0.0015), CD-J2J
+  // to the truth within 0.0002; 0.005 and 0.02 both gave 0.0069.
+  double curvature_smoothing = 0.01;
   double smoothing = 0.012;
   double end_margin = 1.5;
   double end_margin_taper = 0.75;
