@@ -16,6 +16,7 @@ Eigen::VectorXd heat_smooth(const Eigen::SparseMatrix<double>& L, const Eigen::V
     throw InvalidInput("heat_smooth: L is " + std::to_string(L.rows()) + " by " + std::to_string(L.cols()) + ", mass has " +
                        std::to_string(mass.size()) + " entries and the field " + std::to_string(field.size()));
   if (!(std::isfinite(time) && time >= 0.0)) throw InvalidInput("heat_smooth: the time must be finite and >= 0");
+  if (n == 0) return field;
   if (!(mass.minCoeff() >= 0.0) || !(mass.sum() > 0.0))
     throw InvalidInput("heat_smooth: the mass must be >= 0 and not all zero");
   if (time == 0.0) return field;

@@ -90,6 +90,7 @@ TEST(HeatSmooth, TimeZeroAndInvalidArguments) {
   EXPECT_THROW(heat_smooth(L, M, f.head(3), 0.1), InvalidInput);
   EXPECT_THROW(heat_smooth(L, Eigen::VectorXd::Zero(M.size()), f, 0.1), InvalidInput);
   EXPECT_THROW(heat_smooth(L, -M, f, 0.1), InvalidInput);
+  EXPECT_EQ(heat_smooth(Eigen::SparseMatrix<double>(), Eigen::VectorXd(), Eigen::VectorXd(), 0.1).size(), 0);
 }
 
 }  // namespace

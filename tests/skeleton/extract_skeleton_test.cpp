@@ -422,16 +422,21 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
     }
   }
   EXPECT_EQ(hands, 2);
+  int hands_before = 0, hands_smoothed = 0;
   for (const auto& [tip, n] : chain_joints(before)) {
     if (is_hand(before, tip)) {
+      ++hands_before;
       EXPECT_EQ(n, 1) << "hand tip " << tip << " with full windows, per-vertex curvature";
     }
   }
   for (const auto& [tip, n] : chain_joints(smoothed)) {
     if (is_hand(smoothed, tip)) {
+      ++hands_smoothed;
       EXPECT_EQ(n, 2) << "hand tip " << tip << " with full windows, smoothed curvature";
     }
   }
+  EXPECT_EQ(hands_before, 2);
+  EXPECT_EQ(hands_smoothed, 2);
 }
 
 TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
