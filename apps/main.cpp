@@ -230,6 +230,10 @@ int main(int argc, char** argv) {
   extract->add_option("--end-margin-taper", x_opts.end_margin_taper,
                       "Half-width of the end margin's tapered edge, local radii; 0: a hard edge")
       ->capture_default_str();
+  extract->add_option("--pointed-tip-ratio", x_opts.pointed_tip_ratio,
+                      "A limb whose tip's radius is under this times its median radius measures its tip margin in "
+                      "the median radius; 0: off")
+      ->capture_default_str();
   extract->add_option("--curvature-outlier-poses", x_opts.curvature_outlier_poses,
                       "D ignores this many poses' largest curvature changes (0: the paper's largest change)")
       ->capture_default_str();

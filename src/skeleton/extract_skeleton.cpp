@@ -17,6 +17,7 @@
 #include "hskel/reeb/level_sets.h"
 #include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/correct_source_side.h"
+#include "hskel/skeleton/end_margins.h"
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
@@ -83,14 +84,6 @@ std::vector<int> local_maxima(const std::vector<double>& S, const std::vector<do
     if (is_max) out.push_back(t);
   }
   return out;
-}
-
-// Weight of the score at `from_end` local radii from a branch's nearer end (ExtractOptions::end_margin_taper): a
-// smooth step from 0 at margin - taper to 1 at margin + taper; a hard step at margin when taper is 0.
-double end_margin_weight(double from_end, double margin, double taper) {
-  if (!(taper > 0.0)) return from_end >= margin ? 1.0 : 0.0;
-  const double x = std::clamp((from_end - (margin - taper)) / (2.0 * taper), 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
 }
 
 // Gaussian smoothing of D over arc length (sigma <= 0: unchanged).
@@ -180,6 +173,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
     return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
   if (!(end_margin_taper >= 0.0 && end_margin_taper <= end_margin))
     return fail("end_margin_taper must be in [0, end_margin]");
+  if (!(pointed_tip_ratio >= 0.0 && std::isfinite(pointed_tip_ratio)))
+    return fail("pointed_tip_ratio must be finite and >= 0");
   if (curvature_outlier_poses < 0) return fail("curvature_outlier_poses must be >= 0");
   if (!(curvature_smoothing >= 0.0 && std::isfinite(curvature_smoothing)))
     return fail("curvature_smoothing must be finite and >= 0");
@@ -610,12 +605,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     Dsm[b] = smooth(D, arc[b], options.smoothing);
     Asm[b] = smooth(A, arc[b], options.smoothing);
     for (double d : Dsm[b]) Dmax = std::max(Dmax, d);
-    // Margins in local radii from each end, their edge tapered.
-    margin[b].assign(T, 0.0);
-    for (int t = 0; t < T; ++t) {
-      const double from_end = std::min(arc[b][t], arc[b][T - 1] - arc[b][t]) / std::max(radius[t], 1e-300);
-      margin[b][t] = end_margin_weight(from_end, options.end_margin, options.end_margin_taper);
-    }
+    // Margins in local radii from each end, their edge tapered; a limb's last section is its tip.
+    margin[b] = end_margins(arc[b], radius, options.end_margin, options.end_margin_taper,
+                            limb[b] ? options.pointed_tip_ratio : 0.0);
   }
   for (int b = 0; b < NB; ++b) {
     score[b].resize(corr[b].size());

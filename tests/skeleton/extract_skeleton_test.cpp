@@ -381,8 +381,9 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   // window towards the hand; D alone found a joint there on some triangulations and not on others. With the
   // shorter window towards a limb's tip (ExtractOptions::articulation_tip_window) each arm gets it as given:
   // shoulder and that joint, against the shoulder alone with full windows and the per-vertex mean curvature (the
-  // smoothed curvature, ExtractOptions::curvature_smoothing, finds the joint with full windows too: both runs
-  // below get it). Feet and ears keep one joint.
+  // smoothed curvature, ExtractOptions::curvature_smoothing, finds the joint with full windows too, with the tip
+  // margin in local radii: both runs below get it; with full windows, the pointed hand's margin in its median radius,
+  // ExtractOptions::pointed_tip_ratio, leaves the shoulder alone again). Feet and ears keep one joint.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
@@ -408,6 +409,7 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   const ExtractResult now = extract_skeleton(poses, d.source_vertex);
   ExtractOptions full;
   full.articulation_tip_window = 1.0;
+  full.pointed_tip_ratio = 0.0;
   ExtractOptions full_smoothed = full;
   full.curvature_smoothing = 0.0;
   const ExtractResult before = extract_skeleton(poses, d.source_vertex, full);
@@ -832,6 +834,47 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
               a.joints.size(), b.joints.size(), apart);
   EXPECT_LT(apart, 0.0100);
+}
+
+TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
+  // The cheburashka's hands taper to a point: their tip's section is 0.06-0.07 of their median radius. Measured in
+  // local radii the tip margin covers little of the taper, where the articulation change has a second peak whose
+  // height, against the arm joint's, depends on the triangulation. Measured in the median radius
+  // (ExtractOptions::pointed_tip_ratio) it covers 1.5 of them. On the benchmark's seed-3 and seed-5 triangulations
+  // (edge lengths by pose below, times the base), the joints as given and remeshed were 0.0113 and 0.0111 of the
+  // diagonal apart with local radii, 0.0097 and 0.0097 with the median radius at the hands.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  const std::map<int, std::vector<double>> factors{
+      {3, {1.057579, 1.089437, 0.942782, 0.933740, 0.918297, 1.060857, 1.007113, 0.967128, 1.070068, 0.905050,
+           1.016329, 0.913508}},
+      {5, {1.021101, 1.008148, 1.008914, 1.058934, 0.914372, 1.019456, 1.037781, 0.910126, 0.971364, 0.967817,
+           1.086217, 1.031974}}};
+  std::vector<size_t> all(d.poses.size());
+  std::iota(all.begin(), all.end(), size_t{0});
+  std::vector<const Mesh*> given;
+  for (const Mesh& m : d.poses) given.push_back(&m);
+  for (const auto& [seed, factor] : factors) {
+    ASSERT_EQ(d.poses.size(), factor.size());
+    const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, all, factor);
+    std::vector<const Mesh*> poses;
+    for (const Mesh& m : remeshed) poses.push_back(&m);
+    const int source =
+        ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+    auto apart = [&](double ratio) {
+      ExtractOptions o;
+      o.pointed_tip_ratio = ratio;
+      const ExtractResult a = extract_skeleton(given, d.source_vertex, o), b = extract_skeleton(poses, source, o);
+      const double x = mean_joints_apart(a, b, d.poses);
+      std::printf("cheburashka (benchmark seed %d), pointed_tip_ratio %.2f: %zu / %zu joints as given / remeshed, "
+                  "%.4f of the diagonal apart\n", seed, ratio, a.joints.size(), b.joints.size(), x);
+      return x;
+    };
+    const double local = apart(0.0), pointed = apart(ExtractOptions{}.pointed_tip_ratio);
+    EXPECT_LT(pointed, 0.0105) << "seed " << seed;
+    EXPECT_LT(pointed, local - 0.001) << "seed " << seed;
+  }
 }
 
 #endif

@@ -96,6 +96,17 @@ struct ExtractOptions {
   double smoothing = 0.012;
   double end_margin = 1.5;
   double end_margin_taper = 0.75;
+  // On a pointed limb, whose tip's section (its last) has a radius under pointed_tip_ratio times the limb's median
+  // radius (a horn, a tapering hand), the margin at the tip is measured in the larger of the local and the median
+  // radius (end_margins.h): in local radii alone it never covers a cone, where the distance to the tip over the
+  // radius is constant. 0: local radii everywhere. Pointed at 0.25 (measured, tip / median radius): the cow's horns
+  // and one ear (0.09-0.10), the cheburashka's hands (0.06-0.07); not the lion's tail (0.41) nor any leg (0.5-1.2).
+  // For every limb instead, the lion's tapering tail lost 2 joints (triangulation invariance 0.0059 -> 0.0075).
+  // Measured over the benchmark's seeds 1-5 (docs/benchmarks.md, eighteenth session), 0 -> 0.25: mean triangulation
+  // invariance of the ten real sets 0.0067 -> 0.0065, runs over 1% 4 -> 2 of 50; cheburashka 0.0096 -> 0.0082
+  // (seeds 3 and 5 0.0113 / 0.0111 -> 0.0097 / 0.0097, CD-J2J to the truth remeshed 0.0589 -> 0.0575), samba
+  // 0.0052 -> 0.0048, cow 0.0085 -> 0.0088, the other sets unchanged.
+  double pointed_tip_ratio = 0.25;
   double suppression = 0.08;
   double joint_threshold = 0.3;
   double articulation_window = 2.0;
