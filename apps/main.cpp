@@ -234,6 +234,12 @@ int main(int argc, char** argv) {
                       "A limb whose tip's radius is under this times its median radius measures its tip margin in "
                       "the median radius; 0: off")
       ->capture_default_str();
+  std::string x_curvature_change = "mean";
+  extract->add_option("--curvature-change", x_curvature_change,
+                      "How D combines the poses' curvature changes: their mean, or the largest (the paper's, but for "
+                      "--curvature-outlier-poses)")
+      ->check(CLI::IsMember({"mean", "largest"}))
+      ->capture_default_str();
   extract->add_option("--curvature-outlier-poses", x_opts.curvature_outlier_poses,
                       "D ignores this many poses' largest curvature changes (0: the paper's largest change)")
       ->capture_default_str();
@@ -378,6 +384,8 @@ int main(int argc, char** argv) {
     } else if (extract->parsed()) {
       if (x_no_refine) x_opts.refine = false;
       if (x_no_limb_sections) x_opts.limb_sections = false;
+      x_opts.curvature_change = x_curvature_change == "largest" ? hskel::ExtractOptions::CurvatureChange::largest
+                                                                : hskel::ExtractOptions::CurvatureChange::mean;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<hskel::Mesh> meshes;
       for (const auto& f : x_in) meshes.push_back(hskel::read_mesh(f, {}, reporter));

@@ -20,6 +20,7 @@
 #include "hskel/synth/synthetic_figure.h"
 #include "test_support.h"
 #ifdef HSKEL_HAVE_CGAL
+#include "hskel/eval/run_benchmark.h"
 #include "hskel/mesh/closest_point.h"
 #include "hskel/remesh/isotropic_remesh.h"
 #endif
@@ -241,13 +242,20 @@ TEST(ExtractSkeleton, SmoothedCurvatureSeparatesJointsFromTriangulationNoise) {
   // The figure's poses are meshed independently, so the per-vertex mean curvature of corresponding isocurves differs
   // by the meshes' noise even where the figure is rigid; smoothed at a fixed scale (curvature_smoothing) part of that
   // noise goes, while the bends at the joints stay: the median of D over every isocurve drops, and more than its
-  // largest value does (measured: median 0.263 -> 0.200, largest 3.59 -> 3.03).
+  // largest value does. D here is the largest change over the poses (the paper's rule, which keeps each pose's
+  // noise; measured: median 0.263 -> 0.200, largest 3.59 -> 3.03). With the mean change (the default,
+  // ExtractOptions::curvature_change) part of the noise is averaged out over the poses already, and the smoothing
+  // lowers the median and the largest alike (measured: 0.240 -> 0.193 and 3.27 -> 2.67; over the benchmark's
+  // seeds 1-5 it still lowers the mean triangulation invariance of the ten real sets, 0.0068 -> 0.0064).
   const ExtractionRun& run = default_run();
   std::vector<const Mesh*> poses;
   for (const auto& p : run.fig.poses) poses.push_back(&p.mesh);
-  ExtractOptions raw;
+  ExtractOptions smoothed;
+  smoothed.curvature_change = ExtractOptions::CurvatureChange::largest;
+  ExtractOptions raw = smoothed;
   raw.curvature_smoothing = 0.0;
   const ExtractResult r = extract_skeleton(poses, run.fig.poses[0].source_vertex, raw);
+  const ExtractResult sm = extract_skeleton(poses, run.fig.poses[0].source_vertex, smoothed);
   auto median_and_max = [](const ExtractResult& e) {
     std::vector<double> d;
     for (const auto& profile : e.branch_profile)
@@ -256,9 +264,16 @@ TEST(ExtractSkeleton, SmoothedCurvatureSeparatesJointsFromTriangulationNoise) {
     return std::make_pair(d[d.size() / 2], d.back());
   };
   const auto [median_raw, max_raw] = median_and_max(r);
-  const auto [median_smooth, max_smooth] = median_and_max(run.result);
+  const auto [median_smooth, max_smooth] = median_and_max(sm);
   std::printf("D per vertex: median %.4f, largest %.4f; smoothed: median %.4f, largest %.4f\n", median_raw, max_raw,
               median_smooth, max_smooth);
+  ExtractOptions raw_mean;
+  raw_mean.curvature_smoothing = 0.0;
+  const auto [median_raw_mean, max_raw_mean] =
+      median_and_max(extract_skeleton(poses, run.fig.poses[0].source_vertex, raw_mean));
+  const auto [median_mean, max_mean] = median_and_max(run.result);
+  std::printf("D as the mean change, per vertex: median %.4f, largest %.4f; smoothed: median %.4f, largest %.4f\n",
+              median_raw_mean, max_raw_mean, median_mean, max_mean);
   EXPECT_LT(median_smooth, 0.85 * median_raw);
   EXPECT_GT(max_smooth / median_smooth, 1.05 * max_raw / median_raw);
 }
@@ -799,14 +814,21 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // diagonal apart; 21 and 23, 0.0113, without it. Since a chain's joints are placed together
   // (ExtractOptions::joint_chain_reach) 0.0121: here the remeshed tail has three joints against two as given, and
   // three spread over the tail sit farther from two than three at the score's maxima. With branch-root joints on
-  // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099.
+  // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099; 22 and 22, 0.0070, before the
+  // eighteenth session made D the mean change over the poses (the default now, ExtractOptions::curvature_change),
+  // which gives 22 and 23, 0.0070. The test runs both rules.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
-  const BothRuns r = extract_both(s);
-  std::printf("lion: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", r.given.joints.size(),
-              r.remeshed.joints.size(), r.apart);
-  EXPECT_LT(r.apart, 0.0125);
+  for (const auto change : {ExtractOptions::CurvatureChange::largest, ExtractOptions::CurvatureChange::mean}) {
+    ExtractOptions o;
+    o.curvature_change = change;
+    const BothRuns r = extract_both(s, o);
+    std::printf("lion, D as the %s change: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
+                change == ExtractOptions::CurvatureChange::mean ? "mean" : "largest", r.given.joints.size(),
+                r.remeshed.joints.size(), r.apart);
+    EXPECT_LT(r.apart, 0.0125);
+  }
 }
 
 TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing) {
@@ -814,7 +836,8 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // triangulation. Placed together where the whole tail is best cut into straight stretches
   // (ExtractOptions::joint_chain_reach), its joints agree. On the benchmark's seed-3 triangulations (edge lengths
   // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
-  // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only.
+  // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only, 0.0066
+  // before the eighteenth session made D the mean curvature change over the poses, 0.0063 since.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
@@ -834,6 +857,40 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
               a.joints.size(), b.joints.size(), apart);
   EXPECT_LT(apart, 0.0100);
+}
+
+TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithTheMeanCurvatureChange) {
+  // The benchmark's synthetic figure and its seed-1 remeshing (run_benchmark itself, CGAL's remeshing). D as the
+  // largest curvature change over the poses (but for one, the paper's rule) picks up each remeshed pose's own noise:
+  // measured, 16 / 15 joints as given / remeshed (one joint fewer), 0.0038 of the diagonal apart. As the mean
+  // change over the poses (ExtractOptions::curvature_change): 16 / 16, 0.0012 apart; CD-J2J to the truth 0.0096 /
+  // 0.0094 (0.0096 / 0.0093 with the largest).
+  const BenchmarkDataset d = synthetic_dataset();
+  BenchmarkHooks hooks;
+  hooks.remesh = [](const Mesh& m, double edge) {
+    IsotropicRemeshOptions o;
+    o.target_edge_length = edge;
+    return isotropic_remesh(m, o);
+  };
+  auto run = [&](ExtractOptions::CurvatureChange change) {
+    BenchmarkOptions o;
+    o.seed = 1;
+    o.extract.curvature_change = change;
+    const BenchmarkRow r = run_benchmark({d}, hooks, o).at(0);
+    std::printf("synthetic (benchmark seed 1), D as the %s change: %d / %d joints as given / remeshed (%lld true), "
+                "invariance %.4f, CD-J2J to the truth %.4f / %.4f\n",
+                change == ExtractOptions::CurvatureChange::mean ? "mean" : "largest", r.given.joints,
+                r.remeshed.joints, static_cast<long long>(r.truth_joints), r.invariance_cd_j2j,
+                r.given.score.cd_j2j, r.remeshed.score.cd_j2j);
+    return r;
+  };
+  const BenchmarkRow largest = run(ExtractOptions::CurvatureChange::largest);
+  const BenchmarkRow mean = run(ExtractOptions::CurvatureChange::mean);
+  ASSERT_TRUE(mean.given.ran && mean.remeshed.ran);
+  EXPECT_EQ(mean.given.joints, mean.remeshed.joints);
+  EXPECT_LT(mean.invariance_cd_j2j, 0.002);
+  EXPECT_LT(mean.invariance_cd_j2j, 0.5 * largest.invariance_cd_j2j);
+  EXPECT_LT(mean.remeshed.score.cd_j2j, 0.012);
 }
 
 TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {

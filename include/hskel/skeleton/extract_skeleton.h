@@ -75,15 +75,29 @@ struct ExtractOptions {
   // (the cat's spine). Measured over remeshing seeds 1-3: mean triangulation invariance of the ten shared sets
   // 0.0097 -> 0.0092 (cat 0.0137 -> 0.0104, no set worse); CD-J2J against truth unchanged but for the remeshed
   // cheburashka's, 0.0590 -> 0.0594. A taper of 0.5 gave 0.0093.
-  // D at an isocurve is the largest change over the poses but for the curvature_outlier_poses largest (kept while
-  // at least two changes are left; 0: the paper's largest change). One pose's curvature can change without any
-  // articulation: on a pose of its own triangulation whose source or extremity sits elsewhere, the sections are
-  // cut elsewhere. A joint that bends in one pose only is still found by A, the largest articulation change.
+  // With curvature_change = largest (below), D at an isocurve is the largest change over the poses but for the
+  // curvature_outlier_poses largest (kept while at least two changes are left; 0: the paper's largest change). One
+  // pose's curvature can change without any articulation: on a pose of its own triangulation whose source or
+  // extremity sits elsewhere, the sections are cut elsewhere. A joint that bends in one pose only is still found by
+  // A, the largest articulation change.
   // Measured over remeshing seeds 1-3 (docs/benchmarks.md, tenth session), 0 -> 1: mean triangulation invariance
   // of the ten shared sets 0.0084 -> 0.0081 (lion 0.0141 -> 0.0124, wolf 0.0074 -> 0.0067, no set worse by more
   // than 0.0002), synthetic figure 0.0012 -> 0.0015; CD-J2J against truth equal or lower (Fox 0.0401 -> 0.0391,
   // synthetic 0.0123 -> 0.0116).
   int curvature_outlier_poses = 1;
+  // How D combines the poses' curvature changes at an isocurve: their mean, or the largest as above (the paper's
+  // rule, with curvature_outlier_poses). Each pose of its own triangulation carries its own noise in the mean
+  // curvature (even smoothed: measured on the wolf's hind paws, benchmark seed 1, D 0.08-0.17 of the largest D
+  // remeshed against 0.001-0.003 as given), and the largest of N - 1 noisy changes grows with N, while a joint's
+  // crease changes the curvature in most poses that bend it. A joint that bends in one pose only is found by the
+  // articulation change A, the largest over the poses. Measured over the benchmark's seeds 1-5 (docs/benchmarks.md,
+  // eighteenth session), largest -> mean: mean triangulation invariance of the ten real sets 0.0065 -> 0.0064, runs
+  // over 1% 2 -> 1 of 50 (the wolf's seed 1 0.0108 -> 0.0094); lion 0.0059 -> 0.0047, samba 0.0048 -> 0.0046,
+  // synthetic figure 0.0015 -> 0.0010; wolf 0.0077 -> 0.0080 (seed 4 0.0055 -> 0.0080), horse-gallop 0.0039 ->
+  // 0.0042; CD-J2J to the truth within 0.0001. The mean without the curvature_outlier_poses largest: lion 0.0051,
+  // wolf 0.0085; the median: lion 0.0065, wolf 0.0085.
+  enum class CurvatureChange { mean, largest };
+  CurvatureChange curvature_change = CurvatureChange::mean;
   // D compares the mean curvature H smoothed by one implicit heat step at the scale curvature_smoothing x
   // sqrt(area) (heat_smooth.h; 0: the per-vertex H). The discrete H carries noise at the mesh's own scale: poses
   // sharing one triangulation share it, and their D is nearly free of it, but poses of their own triangulations
