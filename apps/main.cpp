@@ -241,7 +241,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mean", "largest"}))
       ->capture_default_str();
   extract->add_option("--curvature-outlier-poses", x_opts.curvature_outlier_poses,
-                      "D ignores this many poses' largest curvature changes (0: the paper's largest change)")
+                      "With --curvature-change largest, D ignores this many poses' largest curvature changes (0: "
+                      "the paper's largest change)")
       ->capture_default_str();
   extract->add_option("--curvature-smoothing", x_opts.curvature_smoothing,
                       "D compares the mean curvature smoothed at this scale / sqrt(area); 0: per vertex")

@@ -75,6 +75,10 @@ TEST(EndMargins, ConeTipIsCoveredInTheMedianRadius) {
   for (int t = 0; t <= 20; ++t) EXPECT_EQ(w[t], local[t]) << t;
   // With a ratio of 0.02 the tip (0.03 of the median) is not pointed: local radii.
   EXPECT_EQ(end_margins(s, radius, kMargin, kTaper, 0.02), local);
+  // The rule is the last position's alone: the same limb reversed (the cone at the start, a blunt last position) keeps
+  // local radii at both ends.
+  std::vector<double> reversed(radius.rbegin(), radius.rend());
+  EXPECT_EQ(end_margins(s, reversed, kMargin, kTaper, 0.25), end_margins(s, reversed, kMargin, kTaper, 0.0));
 }
 
 TEST(EndMargins, BluntTipKeepsItsLocalRadius) {
