@@ -165,6 +165,17 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         for (size_t k = 0; k < d.poses.size(); ++k)
           sum += chamfer_joint_to_joint(given.positions[k], remeshed.positions[k]) / d.poses[k].bbox_diagonal();
         row.invariance_cd_j2j = sum / static_cast<double>(d.poses.size());
+        double error_sum = 0.0, worst = 0.0;
+        for (size_t k = 0; k < d.poses.size(); ++k) {
+          const double e = (poses[k].V().row(remeshed.poses[k].source_vertex) -
+                            d.poses[k].V().row(given.poses[k].source_vertex))
+                               .norm() /
+                           d.poses[k].bbox_diagonal();
+          error_sum += e;
+          worst = std::max(worst, e);
+        }
+        row.source_error_mean = error_sum / static_cast<double>(d.poses.size());
+        row.source_error_max = worst;
       }
       bool shared = row.remeshed.ran;
       for (size_t k = 0; k < d.poses.size() && shared; ++k) shared = same_connectivity(d.poses[k], ref);
@@ -227,7 +238,7 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
   const std::vector<std::string> head{"data set", "method", "poses", "triangles/pose", "map source", "harmonic",
                                       "Reeb graph", "joints", "optimise", "total s", "paper / ours", "peak MB",
                                       "joints (truth)", "CD-J2J", "CD-J2B", "CD-B2B", "precision", "recall",
-                                      "length spread", "invariance", "wrong sides"};
+                                      "length spread", "invariance", "source error", "wrong sides"};
   markdown_line(out, head);
   markdown_line(out, std::vector<std::string>(head.size(), "---"));
   for (const auto& r : rows) {
@@ -253,6 +264,9 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
                          m.scored ? num(m.score.cd_b2b) : "–", m.scored ? num(m.score.precision, "%.2f") : "–",
                          m.scored ? num(m.score.recall, "%.2f") : "–", num(m.length_spread, "%.1e"),
                          run == &r.remeshed ? num(r.invariance_cd_j2j) : "–",
+                         run == &r.remeshed && std::isfinite(r.source_error_mean)
+                             ? num(r.source_error_mean) + " / " + num(r.source_error_max)
+                             : "–",
                          run == &r.remeshed && r.wrong_sides >= 0
                              ? std::to_string(r.wrong_sides) + " / " + std::to_string(r.side_checks)
                              : "–"});
@@ -271,7 +285,7 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
                            std::to_string(p.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
                            p.scored ? num(p.score.cd_j2j) : "–", p.scored ? num(p.score.cd_j2b) : "–",
                            p.scored ? num(p.score.cd_b2b) : "–", p.scored ? num(p.score.precision, "%.2f") : "–",
-                           p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–", "–"});
+                           p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–", "–", "–"});
       }
       markdown_line(out, q);
     }
@@ -281,7 +295,8 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
          "fractions of each pose's bounding-box diagonal, averaged over the poses; precision and recall count "
          "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
          "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "
-         "from the remeshed poses; \"wrong sides\" counts the remeshed poses' extremities that lie on another limb "
+         "from the remeshed poses; \"source error\" is the distance, mean / largest over the poses, between each "
+         "remeshed pose's source and that pose's source as given; \"wrong sides\" counts the remeshed poses' extremities that lie on another limb "
          "than the reference's (a swapped left and right), where the poses as given share one triangulation. "
          "LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
          "yet.\n";
@@ -334,6 +349,8 @@ std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const Benchmar
                        {"given", run_json(r.given)},
                        {"remeshed", run_json(r.remeshed)},
                        {"invariance_cd_j2j", finite_or_null(r.invariance_cd_j2j)},
+                       {"source_error", {{"mean", finite_or_null(r.source_error_mean)},
+                                         {"max", finite_or_null(r.source_error_max)}}},
                        {"wrong_sides", r.wrong_sides >= 0 ? nlohmann::json(r.wrong_sides) : nlohmann::json(nullptr)},
                        {"side_checks", r.side_checks},
                        {"lbs_rmse", finite_or_null(r.lbs_rmse)}};

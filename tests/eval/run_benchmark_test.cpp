@@ -82,6 +82,11 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_LT(r.remeshed.score.cd_j2j, 0.08);
   ASSERT_TRUE(std::isfinite(r.invariance_cd_j2j));
   EXPECT_LT(r.invariance_cd_j2j, 0.05);
+  // The head tip's source, found again on every remeshed pose (the synthetic figure's poses as given have their own
+  // grids, so their sources are mapped as well).
+  ASSERT_TRUE(std::isfinite(r.source_error_mean));
+  EXPECT_LE(r.source_error_mean, r.source_error_max);
+  EXPECT_LT(r.source_error_max, 0.05);
   ASSERT_TRUE(r.peer.ran) << r.peer.error;
   EXPECT_TRUE(r.peer.scored);
   EXPECT_GT(r.peer.joints, 10);
@@ -89,6 +94,7 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
 #else
   EXPECT_FALSE(r.remeshed.ran);
   EXPECT_TRUE(std::isnan(r.invariance_cd_j2j));
+  EXPECT_TRUE(std::isnan(r.source_error_mean));
 #endif
   EXPECT_EQ(r.wrong_sides, -1);  // the figure's poses are meshed on their own grids: no shared vertex index
 
@@ -104,6 +110,9 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_TRUE(jr.at("paper_seconds").is_null());
   EXPECT_NEAR(jr["given"]["score"]["cd_j2j"].get<double>(), r.given.score.cd_j2j, 1e-12);
   EXPECT_EQ(jr["given"]["joints"].get<int>(), r.given.joints);
+#ifdef HSKEL_HAVE_CGAL
+  EXPECT_NEAR(jr["source_error"]["max"].get<double>(), r.source_error_max, 1e-12);
+#endif
 }
 
 #ifdef HSKEL_HAVE_CGAL
@@ -127,6 +136,8 @@ TEST(RunBenchmark, SidesCheckedOnASharedTriangulation) {
   ASSERT_TRUE(rows[0].remeshed.ran) << rows[0].remeshed.error;
   EXPECT_GE(rows[0].side_checks, 4);  // one per extremity: the limbs' four tips at least
   EXPECT_EQ(rows[0].wrong_sides, 0);
+  // Each pose's source against the same pose's as given (pose 1's is turned far from pose 0's).
+  EXPECT_LT(rows[0].source_error_max, 0.05);
   const auto j = nlohmann::json::parse(benchmark_json(rows, {}));
   EXPECT_EQ(j["rows"][0]["wrong_sides"].get<int>(), 0);
   EXPECT_NE(benchmark_markdown(rows).find(" 0 / " + std::to_string(rows[0].side_checks) + " |"), std::string::npos);

@@ -86,6 +86,10 @@ struct BenchmarkRow {
   std::string peer_name;
   // Mean over poses of CD-J2J(given joints, remeshed joints) / diagonal; NaN when either run is missing.
   double invariance_cd_j2j = kNotMeasured;
+  // The source of each remeshed pose against the source of the same pose as given (both runs' own choices, in that
+  // pose's coordinates), / diagonal: the mean and the largest over the poses; NaN when either run is missing. Where
+  // the poses as given share one triangulation their sources are one vertex index, the same material point.
+  double source_error_mean = kNotMeasured, source_error_max = kNotMeasured;
   // Left/right: where the poses as given share one triangulation (so a vertex index is a material point), each
   // remeshed pose's extremity is mapped back to the given pose and compared with the reference's extremity at
   // the same index: more than twice the tolerance apart counts as a wrong side (a swapped twin or another limb).
