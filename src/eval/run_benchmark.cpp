@@ -296,7 +296,8 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
          "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
          "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "
          "from the remeshed poses; \"source error\" is the distance, mean / largest over the poses, between each "
-         "remeshed pose's source and that pose's source as given; \"wrong sides\" counts the remeshed poses' extremities that lie on another limb "
+         "remeshed pose's source and that pose's source as given; \"wrong sides\" counts the remeshed poses' "
+         "extremities that lie on another limb "
          "than the reference's (a swapped left and right), where the poses as given share one triangulation. "
          "LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
          "yet.\n";

@@ -579,12 +579,13 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       std::vector<double> change;
       for (int k = 0; k < N; ++k)
         if (k != R) change.push_back(std::abs(mean_H(*corr[b][t].curve[k]) - h0));
-      std::sort(change.rbegin(), change.rend());
       if (change.empty()) continue;
-      if (options.curvature_change == ExtractOptions::CurvatureChange::mean)
+      if (options.curvature_change == ExtractOptions::CurvatureChange::mean) {
         D[t] = std::accumulate(change.begin(), change.end(), 0.0) / static_cast<double>(change.size());
-      else
+      } else {
+        std::sort(change.rbegin(), change.rend());
         D[t] = change[std::min(options.curvature_outlier_poses, std::max(0, static_cast<int>(change.size()) - 2))];
+      }
     }
     // Articulation change at t: windows of articulation_window local radii before and after t; on a limb, the
     // window after t (towards the tip) may be as short as articulation_tip_window of that.
