@@ -11,6 +11,7 @@
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/persistent_maxima.h"
+#include "hskel/geometry/sublevel_areas.h"
 
 namespace hskel {
 namespace {
@@ -20,31 +21,41 @@ double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 // What tells one surface point from another, whatever the triangulation: its distance descriptor and its bulk
-// (area within head_radius x sqrt(area), and within a third of that, over the area).
+// (area within each of bulk_radii x head_radius x sqrt(area), over the area; head_bulk at head_radius itself).
+// The areas are exact for the distance's linear interpolant. Two radii (a third of head_radius and head_radius)
+// summed over whole vertex areas were used before: quantised at the edge length, the two remeshed poses' nose tips
+// of the cow's benchmark seed 5 differed by 5.7% in the smaller, and a flatter point of the muzzle won (0.050 of
+// the diagonal off). Exact at those two radii alone, the cat's sources stayed 0.11-0.19 off on some poses (the top
+// of a lowered head scores like the nose) and one of its poses got two extremities on the wrong side. The area's
+// growth over six radii tells them apart: measured over the benchmark's seeds 1-5, see docs/benchmarks.md.
 struct PointShape {
   Eigen::VectorXd descriptor;
-  double bulk = 0.0, fine_bulk = 0.0;
+  std::vector<double> bulk;
+  double head_bulk = 0.0;
 };
 
 PointShape point_shape(const PoseGeometry& g, const Eigen::VectorXd& distance, const MapSourceOptions& o) {
   PointShape p;
   p.descriptor = distance_quantiles(g, distance, o.quantiles);
   const double r = o.head_radius * std::sqrt(g.area);
-  for (int v = 0; v < g.mesh->num_vertices(); ++v) {
-    if (distance[v] <= r) p.bulk += g.ops.vertex_area[v];
-    if (distance[v] <= r / 3.0) p.fine_bulk += g.ops.vertex_area[v];
-  }
-  p.bulk /= g.area;
-  p.fine_bulk /= g.area;
+  std::vector<double> levels;
+  for (double f : o.bulk_radii) levels.push_back(f * r);
+  levels.push_back(r);
+  std::vector<double> areas = sublevel_areas(*g.mesh, g.face_area, distance, levels);
+  for (double& a : areas) a /= g.area;
+  p.head_bulk = areas.back();
+  areas.pop_back();
+  p.bulk = std::move(areas);
   return p;
 }
 
 // Dissimilarity of a point's shape to a reference point's: the descriptor's relative error plus the log-ratios of
 // the bulks.
 double shape_cost(const PointShape& p, const PointShape& ref) {
-  return relative_error(p.descriptor, ref.descriptor) +
-         std::abs(std::log(std::max(p.bulk, 1e-12) / std::max(ref.bulk, 1e-12))) +
-         std::abs(std::log(std::max(p.fine_bulk, 1e-12) / std::max(ref.fine_bulk, 1e-12)));
+  double cost = relative_error(p.descriptor, ref.descriptor);
+  for (size_t i = 0; i < p.bulk.size() && i < ref.bulk.size(); ++i)
+    cost += std::abs(std::log(std::max(p.bulk[i], 1e-12) / std::max(ref.bulk[i], 1e-12)));
+  return cost;
 }
 
 // The vertex of `pool` whose shape is nearest the source's, among up to `samples` of them picked by farthest points
@@ -213,6 +224,8 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (!(pair_tolerance >= 0.0)) return fail("pair_tolerance must be >= 0");
   if (!(head_radius > 0.0)) return fail("head_radius must be > 0");
   if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
+  for (double f : bulk_radii)
+    if (!(f > 0.0 && std::isfinite(f))) return fail("bulk_radii must be finite and > 0");
   if (refine_samples < 0 || refine_samples > 1000) return fail("refine_samples must be in [0, 1000]");
   if (!(refine_radius > 0.0)) return fail("refine_radius must be > 0");
   if (candidate_samples < 0 || candidate_samples > 1000) return fail("candidate_samples must be in [0, 1000]");
@@ -410,7 +423,7 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   // descriptors 4.6% apart but 35% different bulk.
   auto twins = [&](int i, int j) {
     return relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
-           std::abs(std::log(t.shape[i].bulk / t.shape[j].bulk)) < o.pair_bulk_tolerance;
+           std::abs(std::log(t.shape[i].head_bulk / t.shape[j].head_bulk)) < o.pair_bulk_tolerance;
   };
   std::vector<int> unpaired;
   for (int i = 0; i < n; ++i) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hskel/core/error.h"
+#include "hskel/geometry/mass_matrix.h"
 
 namespace hskel {
 
@@ -15,6 +16,7 @@ PoseGeometry pose_geometry(const Mesh& mesh, const HeatGeodesicOptions& options)
   g.ops = mesh_operators(mesh);
   g.geodesic = std::make_unique<HeatGeodesicSolver>(mesh, g.ops.triangulation, g.ops.L, g.ops.vertex_area, options,
                                                     &g.ops.elimination_order);
+  g.face_area = face_areas(mesh);
   g.component = 0;
   for (int i = 0; i < mesh.num_vertices(); ++i)
     if (mesh.vertex_component()[i] == g.component) g.area += g.ops.vertex_area[i];

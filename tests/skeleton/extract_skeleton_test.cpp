@@ -934,6 +934,32 @@ TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
   }
 }
 
+TEST(ExtractSkeleton, CowNoseMapsOntoEveryPoseOfTheBenchmarksSeed5Remeshing) {
+  // The benchmark's seed-5 cow (edge lengths by pose below, times the base): the source chosen automatically on the
+  // remeshed reference, mapped onto the other remeshed poses, against the same pose's source as given (one
+  // triangulation, so the same vertex). With the bulk summed over whole vertex areas at two radii (the seventeenth
+  // and eighteenth sessions' code), pose 1's source went 0.050 of the diagonal off, onto the side of the muzzle: the
+  // two nose tips differed by 5.7% in the smaller bulk, quantised at the edge length. Now 0.0131 and 0.0084 off
+  // (0.0500 and 0.0084 before).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
+  ASSERT_EQ(d.poses.size(), 3u);
+  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, {0, 1, 2}, {1.023221, 1.077249, 0.901548});
+  const int given_source = choose_source(pose_geometry(d.poses[0])).vertex;
+  const PoseGeometry ref = pose_geometry(remeshed[0]);
+  const int source = choose_source(ref).vertex;
+  const SourceMapper mapper(ref, source);
+  for (size_t k = 1; k < remeshed.size(); ++k) {
+    const SourceMatch m = mapper.map(pose_geometry(remeshed[k]));
+    const Mesh& given = d.poses[k];
+    const double diagonal = (given.V().colwise().maxCoeff() - given.V().colwise().minCoeff()).norm();
+    const double off = (remeshed[k].V().row(m.vertex) - given.V().row(given_source)).norm() / diagonal;
+    std::printf("cow (benchmark seed 5), pose %zu: source %.4f of the diagonal from the given run's\n", k, off);
+    EXPECT_LT(off, 0.015) << "pose " << k;
+  }
+}
+
 #endif
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {

@@ -7,6 +7,9 @@
 //   descriptor   of a point x: area-weighted quantiles of the geodesic distance from x, over sqrt(area);
 //   tip match    reference tips matched one-to-one to the pose's tips by their mutual geodesic distances, their
 //                descriptors and their bulk (area near the tip);
+//   bulk         of a point x: the area within geodesic distance r of x, over the area, at the radii
+//                bulk_radii x head_radius x sqrt(area), from the distance's linear interpolant (sublevel_areas):
+//                how the area around x grows tells a muzzle from a hoof or the top of a head;
 //   source       trilaterated: the pose vertex whose geodesic distances to the matched far tips (feet, tail)
 //                best reproduce the reference source's (trimmed least squares); a vertex elsewhere that fits
 //                nearly as well (candidate_fit_ratio) and whose descriptor and bulk are clearly nearer the
@@ -32,7 +35,9 @@ struct MapSourceOptions {
   double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip
   double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips
   double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area)
-  double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio of mirror tips
+  double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio (at head_radius) of mirror tips
+  // Radii of the bulk, in head_radius: the shape cost adds |log| of each bulk's ratio to the reference's.
+  std::vector<double> bulk_radii{1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0, 1.5, 2.0};
   int refine_samples = 16;         // the mapped source is refined by shape among this many vertices (0: off)
   double refine_radius = 0.05;     // ... within this geodesic radius / sqrt(area), then within a third of it
   int candidate_samples = 12;      // before that, up to this many vertices elsewhere whose trilateration fit is

@@ -15,6 +15,7 @@ struct PoseGeometry {
   const Mesh* mesh = nullptr;  // not owned; must outlive this object
   MeshOperators ops;
   std::unique_ptr<HeatGeodesicSolver> geodesic;
+  Eigen::VectorXd face_area;   // per triangle
   double area = 0.0;           // total area of the main component
   int component = 0;           // the component the analysis runs on (the largest)
 };
