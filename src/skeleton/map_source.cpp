@@ -289,11 +289,15 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
 
   const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
-  // Trilateration: the pose vertex x minimising sum over matched tips j of (d_pose(x, t'_j) - d_ref(s, t_j))^2
-  // (over sqrt(area)). Tips near the source are left out of the anchors: which head tip a pose detects (the
-  // nose, an ear) varies with the triangulation, so their match is the least reliable, while the distances to
-  // the far tips (feet, tail) pin the source down (measured on 15 remeshed horse poses: snapping the nose to its
-  // matched tip missed the nose by ~0.4, an ear, on 11 of them).
+  // Trilateration: the pose vertex x minimising sum over matched tips j of ((d_pose(x, t'_j) - d_ref(s, t_j)) /
+  // d_ref(s, t_j))^2 (distances over sqrt(area)). Tips near the source are left out of the anchors: which head tip a
+  // pose detects (the nose, an ear) varies with the triangulation, so their match is the least reliable, while the
+  // distances to the far tips (feet, tail) pin the source down (measured on 15 remeshed horse poses: snapping the
+  // nose to its matched tip missed the nose by ~0.4, an ear, on 11 of them). The residuals are relative because
+  // bending changes a geodesic in proportion to its length: a cat's feet and tail, 0.7-1.5 sqrt(area) from its
+  // nose, moved the nose of a sitting or curled pose onto the top of its head, where an ear 0.2 sqrt(area) away
+  // tells the two apart. Measured on the benchmark's seeds 1-10 (docs/benchmarks.md): the cat's mean source error
+  // 0.067 -> 0.053 of the diagonal.
   std::vector<std::pair<int, int>> anchors;
   for (const auto& [ri, pj] : pairs)
     if (ds[rt.vertex[ri]] > o.head_radius * scale) anchors.emplace_back(ri, pj);
@@ -322,7 +326,8 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     if (pm.vertex_component()[x] != pose.component) continue;
     for (size_t a = 0; a < anchors.size(); ++a) {
       const auto& [ri, pj] = anchors[a];
-      const double r = pt.distance[pj][x] / pscale - ds[rt.vertex[ri]] / scale;
+      const double d_ref = ds[rt.vertex[ri]] / scale;  // at least head_radius, but for a fallback anchor
+      const double r = (pt.distance[pj][x] / pscale - d_ref) / std::max(d_ref, o.head_radius);
       r2[a] = r * r;
     }
     std::sort(r2.begin(), r2.end());
