@@ -934,58 +934,6 @@ TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
   }
 }
 
-TEST(ExtractSkeleton, CowNoseMapsOntoEveryPoseOfTheBenchmarksSeed5Remeshing) {
-  // The benchmark's seed-5 cow (edge lengths by pose below, times the base): the source chosen automatically on the
-  // remeshed reference, mapped onto the other remeshed poses, against the same pose's source as given (one
-  // triangulation, so the same vertex). With the bulk summed over whole vertex areas at two radii (the seventeenth
-  // and eighteenth sessions' code), pose 1's source went 0.050 of the diagonal off, onto the side of the muzzle: the
-  // two nose tips differed by 5.7% in the smaller bulk, quantised at the edge length. With the bulk at six radii,
-  // exact, 0.0131 and 0.0084 off; with relative trilateration residuals too, 0.0048 and 0.0084.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
-  ASSERT_EQ(d.poses.size(), 3u);
-  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, {0, 1, 2}, {1.023221, 1.077249, 0.901548});
-  const int given_source = choose_source(pose_geometry(d.poses[0])).vertex;
-  const PoseGeometry ref = pose_geometry(remeshed[0]);
-  const int source = choose_source(ref).vertex;
-  const SourceMapper mapper(ref, source);
-  for (size_t k = 1; k < remeshed.size(); ++k) {
-    const SourceMatch m = mapper.map(pose_geometry(remeshed[k]));
-    const Mesh& given = d.poses[k];
-    const double diagonal = (given.V().colwise().maxCoeff() - given.V().colwise().minCoeff()).norm();
-    const double off = (remeshed[k].V().row(m.vertex) - given.V().row(given_source)).norm() / diagonal;
-    std::printf("cow (benchmark seed 5), pose %zu: source %.4f of the diagonal from the given run's\n", k, off);
-    EXPECT_LT(off, 0.015) << "pose " << k;
-  }
-}
-
-TEST(ExtractSkeleton, CatNoseMapsOntoTheBenchmarksSeed3RemeshingOfPosesThatLowerTheHead) {
-  // The cat's nose (the benchmark's source, the rest pose's vertex of largest z) mapped from the benchmark's seed-3
-  // remeshing of the rest pose onto its remeshings of poses 1 and 9 (edge-length factors below), against the same
-  // pose's nose as given. Pose 9 sits with its head lowered to a raised paw. With absolute trilateration residuals
-  // the feet and tail, 0.7-1.5 sqrt(area) from the nose and stretched by the pose, put both sources on the top of
-  // the head: 0.1250 and 0.1924 of the diagonal off. Relative residuals: 0.0115 and 0.0074.
-  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
-  ASSERT_EQ(d.poses.size(), 10u);
-  ASSERT_GE(d.source_vertex, 0);
-  const std::vector<size_t> picked{0, 1, 9};
-  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, picked, {0.934728, 1.094905, 1.068758});
-  const PoseGeometry ref = pose_geometry(remeshed[0]);
-  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-  const SourceMapper mapper(ref, source);
-  for (size_t i = 1; i < picked.size(); ++i) {
-    const SourceMatch m = mapper.map(pose_geometry(remeshed[i]));
-    const Mesh& given = d.poses[picked[i]];
-    const double diagonal = (given.V().colwise().maxCoeff() - given.V().colwise().minCoeff()).norm();
-    const double off = (remeshed[i].V().row(m.vertex) - given.V().row(d.source_vertex)).norm() / diagonal;
-    std::printf("cat (benchmark seed 3), pose %zu: source %.4f of the diagonal from the given run's\n", picked[i], off);
-    EXPECT_LT(off, 0.03) << "pose " << picked[i];
-  }
-}
-
 #endif
 
 TEST(ExtractSkeleton, GenusOnePoseDoesNotCrash) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "hskel/core/error.h"
 #include "hskel/synth/synthetic_figure.h"
@@ -184,6 +185,70 @@ TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
   }
 }
 
+// Poses `picked` of d remeshed as the benchmark remeshes them (run_benchmark.cpp: target edge factor x 1.08 x the
+// equilateral edge for the set's face count; the factors come from the benchmark's seed), the source placed on the
+// first (chosen automatically there, or the vertex nearest the given source) and mapped onto the others: per other
+// pose, its distance from the same pose's source as given (one triangulation, so the same vertex), over the
+// diagonal.
+std::vector<double> benchmark_source_errors(const BenchmarkDataset& d, int given_source,
+                                            const std::vector<size_t>& picked, const std::vector<double>& factor,
+                                            bool automatic) {
+  const int faces = d.remesh_faces > 0 ? d.remesh_faces : d.poses[0].num_faces();
+  std::vector<Mesh> remeshed;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    const Mesh& m = d.poses[picked[i]];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * faces));
+    remeshed.push_back(isotropic_remesh(m, o));
+  }
+  const PoseGeometry ref = pose_geometry(remeshed[0]);
+  const int source = automatic ? choose_source(ref).vertex
+                               : ClosestPointQuery(remeshed[0])
+                                     .nearest_vertex(d.poses[picked[0]].V().row(given_source).transpose());
+  const SourceMapper mapper(ref, source);
+  std::vector<double> errors;
+  for (size_t i = 1; i < picked.size(); ++i) {
+    const Mesh& given = d.poses[picked[i]];
+    const SourceMatch m = mapper.map(pose_geometry(remeshed[i]));
+    errors.push_back((remeshed[i].V().row(m.vertex) - given.V().row(given_source)).norm() / given.bbox_diagonal());
+    std::printf("%s pose %zu: source %.4f of the diagonal from the source as given\n", d.name.c_str(), picked[i],
+                errors.back());
+  }
+  return errors;
+}
+
+TEST(MapSource, CowNoseOnEveryPoseOfTheBenchmarksSeed5Remeshing) {
+  // The source chosen automatically on the seed-5 remeshing of the cow's reference. With the bulk summed over whole
+  // vertex areas at two radii (the seventeenth and eighteenth sessions' code), pose 1's source went 0.0500 of the
+  // diagonal off, onto the side of the muzzle: the two nose tips differed by 5.7% in the smaller bulk, quantised at
+  // the edge length. With the bulk at six radii, exact, 0.0131 and 0.0084 off; with relative trilateration
+  // residuals too, 0.0048 and 0.0084.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
+  ASSERT_EQ(d.poses.size(), 3u);
+  const int given_source = choose_source(pose_geometry(d.poses[0])).vertex;
+  const std::vector<double> errors =
+      benchmark_source_errors(d, given_source, {0, 1, 2}, {1.023221, 1.077249, 0.901548}, true);
+  for (size_t k = 0; k < errors.size(); ++k) EXPECT_LT(errors[k], 0.015) << "pose " << k + 1;
+}
+
+TEST(MapSource, CatNoseOnTheBenchmarksSeed3RemeshingOfPosesThatLowerTheHead) {
+  // The cat's nose (the benchmark's source, the rest pose's vertex of largest z) mapped from the seed-3 remeshing of
+  // the rest pose onto poses 1 and 9; pose 9 sits with its head lowered to a raised paw. With absolute
+  // trilateration residuals the feet and tail, 0.7-1.5 sqrt(area) from the nose and stretched by the pose, put both
+  // sources on the top of the head: 0.1250 and 0.1924 of the diagonal off. Relative residuals: 0.0115 and 0.0074.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
+  ASSERT_EQ(d.poses.size(), 10u);
+  ASSERT_GE(d.source_vertex, 0);
+  const std::vector<double> errors =
+      benchmark_source_errors(d, d.source_vertex, {0, 1, 9}, {0.934728, 1.094905, 1.068758}, false);
+  EXPECT_LT(errors[0], 0.03) << "pose 1";
+  EXPECT_LT(errors[1], 0.03) << "pose 9";
+}
+
 TEST(MapSource, AutomaticSourceIsTheWolfsNoseOnItsRemeshedReference) {
   // The benchmark's seed-5 triangulation of the wolf's reference (edge length 1.019027 times the base). Its nose
   // tip's descriptor is 0.043-0.044 from its ears' (which are 0.002 apart), within the twins' tolerance (0.06):
@@ -229,6 +294,15 @@ TEST(MapSource, InvalidOptionsThrow) {
   o = {};
   o.refine_radius = 0.0;
   EXPECT_THROW(SourceMapper(g, 0, o), InvalidInput);
+  for (double r : {0.0, -0.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    o = {};
+    o.bulk_radii = {1.0, r};
+    EXPECT_THROW(SourceMapper(g, 0, o), InvalidInput) << "bulk radius " << r;
+    EXPECT_THROW(choose_source(g, o), InvalidInput) << "bulk radius " << r;
+  }
+  o = {};
+  o.bulk_radii.clear();  // the descriptor alone
+  EXPECT_NO_THROW(SourceMapper(g, 0, o));
   EXPECT_NO_THROW(SourceMapper(g, 0, MapSourceOptions{}));
 }
 
