@@ -1,6 +1,9 @@
 #include "test_support.h"
 
 #include "hskel/mesh/icosphere.h"
+#ifdef HSKEL_HAVE_CGAL
+#include "hskel/remesh/isotropic_remesh.h"
+#endif
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +12,7 @@
 #include <mutex>
 #include <tuple>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace hskel::test {
@@ -88,5 +92,21 @@ std::string temp_directory(const std::string& prefix) {
   std::filesystem::create_directories(dir);
   return dir.string();
 }
+
+#ifdef HSKEL_HAVE_CGAL
+std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std::vector<size_t>& picked,
+                                            const std::vector<double>& factor) {
+  if (factor.size() != picked.size()) throw std::invalid_argument("remesh_like_the_benchmark: one factor per pose");
+  const int faces = d.remesh_faces > 0 ? d.remesh_faces : d.poses[0].num_faces();
+  std::vector<Mesh> out;
+  for (size_t i = 0; i < picked.size(); ++i) {
+    const Mesh& m = d.poses[picked[i]];
+    IsotropicRemeshOptions o;
+    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * faces));
+    out.push_back(isotropic_remesh(m, o));
+  }
+  return out;
+}
+#endif
 
 }  // namespace hskel::test

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hskel/eval/shared_datasets.h"
 #include "hskel/mesh/mesh.h"
 #include "hskel/synth/synthetic_figure.h"
 
@@ -21,6 +22,14 @@ Mesh torus(double R, double r, int major_segments, int minor_segments);
 // The synthetic figure with these options changed from the defaults, generated once per test process and
 // argument set (tests of several modules share the same small figures).
 const SyntheticFigure& cached_synthetic_figure(int num_poses, double cell_size, unsigned seed = 1);
+
+#ifdef HSKEL_HAVE_CGAL
+// Poses `picked` of d remeshed as the benchmark remeshes them (run_benchmark.cpp), with their edge-length factors
+// (the benchmark's seed gives one per pose): a target edge of factor x 1.08 x the equilateral edge for the pose's
+// area and the set's face count (remesh_faces, or the first pose's).
+std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std::vector<size_t>& picked,
+                                            const std::vector<double>& factor);
+#endif
 
 // Absolute path of a file under ../shared/data, or "" when it does not exist (a newcomer's clone).
 std::string shared_data(const std::string& relative);

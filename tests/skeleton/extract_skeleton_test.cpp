@@ -550,21 +550,6 @@ std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
   return out;
 }
 
-// Poses `picked` of d remeshed as the benchmark remeshes them (run_benchmark.cpp), with their edge-length factors
-// (the benchmark's seed gives one per pose): a target edge of factor x 1.08 x the equilateral edge for the pose's
-// face count.
-std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std::vector<size_t>& picked,
-                                            const std::vector<double>& factor) {
-  std::vector<Mesh> out;
-  for (size_t i = 0; i < picked.size(); ++i) {
-    const Mesh& m = d.poses[picked[i]];
-    IsotropicRemeshOptions o;
-    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * m.num_faces()));
-    out.push_back(isotropic_remesh(m, o));
-  }
-  return out;
-}
-
 // A shared set as given and with its poses remeshed (remesh_each), with the source on both.
 struct GivenAndRemeshed {
   BenchmarkDataset d;
@@ -661,7 +646,7 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
                                 {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true}};
   for (const Case& c : cases) {
     const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
-    const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, c.picked, c.factor);
+    const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, c.picked, c.factor);
     std::vector<const Mesh*> poses;
     for (const Mesh& m : remeshed) poses.push_back(&m);
     int source = -1;
@@ -740,7 +725,7 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
   const std::vector<size_t> picked{0, 2};
   const std::vector<double> factor{1.057579, 0.942782};
-  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, picked, factor);
+  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, factor);
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
@@ -776,7 +761,7 @@ TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
   const std::vector<size_t> picked{0, 4, 7};
   const std::vector<double> factor{1.057579, 0.918297, 0.967128};
-  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, picked, factor);
+  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, factor);
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1], &remeshed[2]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
@@ -845,7 +830,7 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   ASSERT_EQ(d.poses.size(), factor.size());
   std::vector<size_t> all(d.poses.size());
   std::iota(all.begin(), all.end(), size_t{0});
-  const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, all, factor);
+  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
   std::vector<const Mesh*> given, poses;
   for (const Mesh& m : d.poses) given.push_back(&m);
   for (const Mesh& m : remeshed) poses.push_back(&m);
@@ -914,7 +899,7 @@ TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
   for (const Mesh& m : d.poses) given.push_back(&m);
   for (const auto& [seed, factor] : factors) {
     ASSERT_EQ(d.poses.size(), factor.size());
-    const std::vector<Mesh> remeshed = remesh_like_the_benchmark(d, all, factor);
+    const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
     std::vector<const Mesh*> poses;
     for (const Mesh& m : remeshed) poses.push_back(&m);
     const int source =

@@ -65,27 +65,41 @@ TEST(MapSource, HorseNoseOnRemeshedPoses) {
   }
 }
 
+// Poses `picked` of d as given and `remeshed` (the same poses, each with a triangulation of its own): the source
+// placed on the first remeshed pose (chosen automatically there, or the vertex nearest `source`, a vertex of the
+// poses as given, which share one triangulation) and mapped onto the others. Per other pose, the distance of the
+// mapped vertex from the source's material point, over the diagonal.
+std::vector<double> mapped_source_errors(const BenchmarkDataset& d, const std::vector<size_t>& picked,
+                                         const std::vector<Mesh>& remeshed, int source, bool automatic) {
+  const PoseGeometry ref = pose_geometry(remeshed[0]);
+  const int ref_source = automatic ? choose_source(ref).vertex
+                                   : ClosestPointQuery(remeshed[0])
+                                         .nearest_vertex(d.poses[picked[0]].V().row(source).transpose());
+  const SourceMapper mapper(ref, ref_source);
+  std::vector<double> errors;
+  for (size_t i = 1; i < picked.size(); ++i) {
+    const Mesh& given = d.poses[picked[i]];
+    const SourceMatch m = mapper.map(pose_geometry(remeshed[i]));
+    errors.push_back((remeshed[i].V().row(m.vertex) - given.V().row(source)).norm() / given.bbox_diagonal());
+    std::printf("%s pose %zu: source %.4f of the diagonal from the source as given\n", d.name.c_str(), picked[i],
+                errors.back());
+  }
+  return errors;
+}
+
 // Every pose of d remeshed to about `faces` triangles of its own (edge length x factor, jittered with the pose
-// index), the reference's source (a vertex of the poses as given, which share one triangulation) mapped from the
-// remeshed reference onto each other remeshed pose: per pose k >= 1, the distance of the mapped vertex from the
-// source's material point, over the diagonal.
+// index), the source mapped from the remeshed reference (mapped_source_errors): per pose k >= 1, its error.
 std::vector<double> remeshed_source_errors(const BenchmarkDataset& d, int source, int faces, double factor) {
-  auto remeshed = [&](size_t k) {
+  std::vector<size_t> all;
+  std::vector<Mesh> remeshed;
+  for (size_t k = 0; k < d.poses.size(); ++k) {
     IsotropicRemeshOptions o;
     o.target_edge_length = factor * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * faces)) *
                            (1.0 + 0.06 * (static_cast<double>(k % 5) - 2.0));
-    return isotropic_remesh(d.poses[k], o);
-  };
-  const Mesh ref = remeshed(0);
-  const PoseGeometry gr = pose_geometry(ref);
-  const SourceMapper mapper(gr, ClosestPointQuery(ref).nearest_vertex(d.poses[0].V().row(source).transpose()));
-  std::vector<double> errors;
-  for (size_t k = 1; k < d.poses.size(); ++k) {
-    const Mesh pose = remeshed(k);
-    const SourceMatch m = mapper.map(pose_geometry(pose));
-    errors.push_back((pose.V().row(m.vertex) - d.poses[k].V().row(source)).norm() / d.poses[k].bbox_diagonal());
+    all.push_back(k);
+    remeshed.push_back(isotropic_remesh(d.poses[k], o));
   }
-  return errors;
+  return mapped_source_errors(d, all, remeshed, source, false);
 }
 
 // The Fox's nose (its automatic source) mapped onto its Run frames, each remeshed to ~4000 triangles of its own,
@@ -185,38 +199,6 @@ TEST(MapSource, NoseAmongFarTipsWhenTheTipsAreMatchedWrongly) {
   }
 }
 
-// Poses `picked` of d remeshed as the benchmark remeshes them (run_benchmark.cpp: target edge factor x 1.08 x the
-// equilateral edge for the set's face count; the factors come from the benchmark's seed), the source placed on the
-// first (chosen automatically there, or the vertex nearest the given source) and mapped onto the others: per other
-// pose, its distance from the same pose's source as given (one triangulation, so the same vertex), over the
-// diagonal.
-std::vector<double> benchmark_source_errors(const BenchmarkDataset& d, int given_source,
-                                            const std::vector<size_t>& picked, const std::vector<double>& factor,
-                                            bool automatic) {
-  const int faces = d.remesh_faces > 0 ? d.remesh_faces : d.poses[0].num_faces();
-  std::vector<Mesh> remeshed;
-  for (size_t i = 0; i < picked.size(); ++i) {
-    const Mesh& m = d.poses[picked[i]];
-    IsotropicRemeshOptions o;
-    o.target_edge_length = factor[i] * 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * faces));
-    remeshed.push_back(isotropic_remesh(m, o));
-  }
-  const PoseGeometry ref = pose_geometry(remeshed[0]);
-  const int source = automatic ? choose_source(ref).vertex
-                               : ClosestPointQuery(remeshed[0])
-                                     .nearest_vertex(d.poses[picked[0]].V().row(given_source).transpose());
-  const SourceMapper mapper(ref, source);
-  std::vector<double> errors;
-  for (size_t i = 1; i < picked.size(); ++i) {
-    const Mesh& given = d.poses[picked[i]];
-    const SourceMatch m = mapper.map(pose_geometry(remeshed[i]));
-    errors.push_back((remeshed[i].V().row(m.vertex) - given.V().row(given_source)).norm() / given.bbox_diagonal());
-    std::printf("%s pose %zu: source %.4f of the diagonal from the source as given\n", d.name.c_str(), picked[i],
-                errors.back());
-  }
-  return errors;
-}
-
 TEST(MapSource, CowNoseOnEveryPoseOfTheBenchmarksSeed5Remeshing) {
   // The source chosen automatically on the seed-5 remeshing of the cow's reference. With the bulk summed over whole
   // vertex areas at two radii (the seventeenth and eighteenth sessions' code), pose 1's source went 0.0500 of the
@@ -228,8 +210,9 @@ TEST(MapSource, CowNoseOnEveryPoseOfTheBenchmarksSeed5Remeshing) {
   const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
   ASSERT_EQ(d.poses.size(), 3u);
   const int given_source = choose_source(pose_geometry(d.poses[0])).vertex;
-  const std::vector<double> errors =
-      benchmark_source_errors(d, given_source, {0, 1, 2}, {1.023221, 1.077249, 0.901548}, true);
+  const std::vector<size_t> picked{0, 1, 2};
+  const std::vector<double> errors = mapped_source_errors(
+      d, picked, test::remesh_like_the_benchmark(d, picked, {1.023221, 1.077249, 0.901548}), given_source, true);
   for (size_t k = 0; k < errors.size(); ++k) EXPECT_LT(errors[k], 0.015) << "pose " << k + 1;
 }
 
@@ -243,8 +226,9 @@ TEST(MapSource, CatNoseOnTheBenchmarksSeed3RemeshingOfPosesThatLowerTheHead) {
   const BenchmarkDataset d = load_shared_datasets(data, {"cat"})[0];
   ASSERT_EQ(d.poses.size(), 10u);
   ASSERT_GE(d.source_vertex, 0);
-  const std::vector<double> errors =
-      benchmark_source_errors(d, d.source_vertex, {0, 1, 9}, {0.934728, 1.094905, 1.068758}, false);
+  const std::vector<size_t> picked{0, 1, 9};
+  const std::vector<double> errors = mapped_source_errors(
+      d, picked, test::remesh_like_the_benchmark(d, picked, {0.934728, 1.094905, 1.068758}), d.source_vertex, false);
   EXPECT_LT(errors[0], 0.03) << "pose 1";
   EXPECT_LT(errors[1], 0.03) << "pose 9";
 }
