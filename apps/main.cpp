@@ -212,7 +212,14 @@ int main(int argc, char** argv) {
   extract->add_option("--min-persistence", x_opts.harmonic.min_persistence, "Relative persistence of an extremity")
       ->capture_default_str();
   extract->add_option("--symmetry-tolerance", x_opts.harmonic.symmetry_tolerance,
-                      "Relative tolerance for symmetric boundary values")
+                      "With --distance-groups: relative tolerance for symmetric boundary values")
+      ->capture_default_str();
+  bool x_distance_groups = false;
+  extract->add_flag("--distance-groups", x_distance_groups,
+                    "Extremities at similar distances from the source share a boundary value (the paper) instead "
+                    "of mirror twins only");
+  extract->add_option("--twin-distance-tolerance", x_opts.twin_distance_tolerance,
+                      "Mirror twins' distances to the source differ by at most this fraction")
       ->capture_default_str();
   extract->add_option("--constraint-radius", x_opts.harmonic.constraint_radius,
                       "Radius of the constraint discs / sqrt(area); 0: single vertices")
@@ -248,7 +255,8 @@ int main(int argc, char** argv) {
                       "D compares the mean curvature smoothed at this scale / sqrt(area); 0: per vertex")
       ->capture_default_str();
   extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
-                      "Descriptor difference below which symmetric limbs share their joints")
+                      "Descriptor difference below which extremities are mirror twins (one boundary value, shared "
+                      "joints)")
       ->capture_default_str();
   bool x_no_limb_sections = false;
   extract->add_flag("--no-limb-sections", x_no_limb_sections,
@@ -385,6 +393,7 @@ int main(int argc, char** argv) {
     } else if (extract->parsed()) {
       if (x_no_refine) x_opts.refine = false;
       if (x_no_limb_sections) x_opts.limb_sections = false;
+      if (x_distance_groups) x_opts.twin_groups = false;
       x_opts.curvature_change = x_curvature_change == "largest" ? hskel::ExtractOptions::CurvatureChange::largest
                                                                 : hskel::ExtractOptions::CurvatureChange::mean;
       const auto t0 = std::chrono::steady_clock::now();

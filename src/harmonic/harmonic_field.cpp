@@ -200,19 +200,28 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
     }
     kept[idx].symmetry_group = group;
   }
-  std::vector<double> sum(group + 1, 0.0);
-  std::vector<int> count(group + 1, 0);
-  for (const auto& e : kept) sum[e.symmetry_group] += e.poisson, ++count[e.symmetry_group];
+  assign_boundary_values(kept);
+  return kept;
+}
+
+void assign_boundary_values(std::vector<Extremity>& extremities) {
+  int groups = 0;
+  for (const auto& e : extremities) {
+    if (e.symmetry_group < 0) throw InvalidInput("assign_boundary_values: an extremity has no symmetry group");
+    groups = std::max(groups, e.symmetry_group + 1);
+  }
+  std::vector<double> sum(groups, 0.0);
+  std::vector<int> count(groups, 0);
+  for (const auto& e : extremities) sum[e.symmetry_group] += e.poisson, ++count[e.symmetry_group];
   double vmax = 0.0;
-  for (auto& e : kept) {
+  for (auto& e : extremities) {
     e.value = sum[e.symmetry_group] / count[e.symmetry_group];
     vmax = std::max(vmax, e.value);
   }
   if (!(vmax > 0.0))
     throw SolverFailure("the Poisson field has no positive maximum: is the mesh oriented outward (check the "
                         "face winding) and is the source on a protrusion?");
-  for (auto& e : kept) e.value /= vmax;
-  return kept;
+  for (auto& e : extremities) e.value /= vmax;
 }
 
 Eigen::VectorXd harmonic_function(const Mesh& mesh, const Eigen::SparseMatrix<double>& L, int source,

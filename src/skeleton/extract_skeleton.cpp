@@ -19,6 +19,7 @@
 #include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/correct_source_side.h"
 #include "hskel/skeleton/end_margins.h"
+#include "hskel/skeleton/group_mirror_twins.h"
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
@@ -185,6 +186,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(articulation_tip_window > 0.0 && articulation_tip_window <= 1.0))
     return fail("articulation_tip_window must be in (0, 1]");
   if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
+  if (!(twin_distance_tolerance >= 0.0 && std::isfinite(twin_distance_tolerance)))
+    return fail("twin_distance_tolerance must be finite and >= 0");
   if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
     return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
   if (!(limb_saddle_offset >= 0.0 && limb_saddle_offset <= 20.0))
@@ -274,6 +277,16 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                                        geo[R].geodesic->distance({source_vertex}), options.harmonic);
   }
   if (res.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
+  // The extremities' distance fields on the reference: the twin grouping's descriptors, then the matching's.
+  std::vector<Eigen::VectorXd> extremity_fields;
+  if (options.twin_groups) {
+    std::vector<Eigen::VectorXd> descriptors;
+    for (const auto& e : res.constraints) {
+      extremity_fields.push_back(geo[R].geodesic->distance({e.vertex}));
+      descriptors.push_back(distance_quantiles(geo[R], extremity_fields.back(), options.map_source.quantiles));
+    }
+    group_mirror_twins(res.constraints, descriptors, options.mirror_tolerance, options.twin_distance_tolerance);
+  }
   {
     int groups = 0;
     for (const auto& e : res.constraints) groups = std::max(groups, e.symmetry_group + 1);
@@ -282,8 +295,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   }
   // The reference side of the extremity matching (distances and descriptors from each extremity), once; also
   // used below to tell mirror twins.
-  const ReferenceExtremities ref_ext = reference_extremities(geo[R], source_vertex, res.constraints,
-                                                             options.map_source.quantiles, options.mirror_tolerance);
+  const ReferenceExtremities ref_ext =
+      reference_extremities(geo[R], source_vertex, res.constraints, options.map_source.quantiles,
+                            options.mirror_tolerance, std::move(extremity_fields));
   // The matching's distance fields are kept for the limb sections (stage 5b). A pose sharing the reference's
   // connectivity takes its source and extremities by index (vertex i is the same point) but its distances from
   // its own surface, as a pose of its own triangulation does: the fast path must give the general path's answer.
@@ -428,10 +442,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   }
 
   // Symmetric leaf branches share their joints (stage 6) and their split saddle when one has none (5b): their
-  // extremities share a symmetry group (equal geodesic distance to the source) AND are mirror twins, with
-  // near-equal geodesic-distance descriptors on the reference. The distance to the source alone groups a horse's
-  // tail with its hind legs (2.17 vs 2.15-2.16), and legs' joints copied onto the tail (and back) were most of
-  // the extra joints on remeshed poses.
+  // extremities share a symmetry group (a twin pair, or with distance groups an equal geodesic distance to the
+  // source) AND are mirror twins, with near-equal geodesic-distance descriptors on the reference. The distance to
+  // the source alone groups a horse's tail with its hind legs (2.17 vs 2.15-2.16), and legs' joints copied onto
+  // the tail (and back) were most of the extra joints on remeshed poses.
   std::vector<int> sym_class(NB, -1);
   {
     std::map<int, std::vector<int>> by_group;

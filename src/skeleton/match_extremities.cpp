@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include "hskel/core/assignment.h"
@@ -70,13 +71,19 @@ constexpr double kCrossWeight = 5.0;
 
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
                                            const std::vector<Extremity>& extremities, int quantiles,
-                                           double mirror_tolerance) {
+                                           double mirror_tolerance, std::vector<Eigen::VectorXd> distances) {
   ReferenceExtremities r;
   r.geometry = &ref;
   r.extremities = extremities;
-  for (const auto& e : extremities) {
-    r.distance.push_back(ref.geodesic->distance({e.vertex}));
-    r.descriptor.push_back(distance_quantiles(ref, r.distance.back(), quantiles));
+  if (!distances.empty() && distances.size() != extremities.size())
+    throw InvalidInput("reference_extremities: " + std::to_string(distances.size()) + " distance fields for " +
+                       std::to_string(extremities.size()) + " extremities");
+  r.distance = std::move(distances);
+  for (size_t i = 0; i < extremities.size(); ++i) {
+    if (r.distance.size() <= i) r.distance.push_back(ref.geodesic->distance({extremities[i].vertex}));
+    if (r.distance[i].size() != ref.mesh->num_vertices())
+      throw InvalidInput("reference_extremities: a distance field has not one value per vertex");
+    r.descriptor.push_back(distance_quantiles(ref, r.distance[i], quantiles));
   }
   r.from_source = ref.geodesic->distance({ref_source});
   std::map<int, std::vector<int>> groups;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -336,6 +337,12 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
     EXPECT_FALSE(tip.is_valid(&why)) << w;
     EXPECT_NE(why.find("articulation_tip_window"), std::string::npos);
   }
+  for (double t : {-0.1, std::numeric_limits<double>::infinity()}) {
+    ExtractOptions twins;
+    twins.twin_distance_tolerance = t;
+    EXPECT_FALSE(twins.is_valid(&why)) << t;
+    EXPECT_NE(why.find("twin_distance_tolerance"), std::string::npos);
+  }
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -586,9 +593,10 @@ BothRuns extract_both(const GivenAndRemeshed& s, const ExtractOptions& o = {}) {
 
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
-  // triangulation. The hind hooves share their distance to the nose with the tail (one symmetry group of three),
-  // so they were never mirror-tested, and seen from the nose their distance gradients are nearly parallel: they
-  // were swapped in 6 of 15 benchmark poses. Now they are twins within the group, read from every landmark.
+  // triangulation. The hind hooves share their distance to the nose with the tail (one distance group of three,
+  // the paper's rule; with twin groups, ExtractOptions::twin_groups, a pair of their own), so they were never
+  // mirror-tested, and seen from the nose their distance gradients are nearly parallel: they were swapped in 6 of
+  // 15 benchmark poses. Now they are twins, read from every landmark.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"horse-16"})[0];
@@ -842,6 +850,57 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
               a.joints.size(), b.joints.size(), apart);
   EXPECT_LT(apart, 0.0100);
+}
+
+TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshing) {
+  // The benchmark's seed-8 triangulations of the cheburashka's 12 poses. Its ears lie 5.4% apart in distance to
+  // the face as given and 4.7% remeshed, on either side of the paper's 5% tolerance, so with groups by distance
+  // (ExtractOptions::twin_groups = false) one ear shared the arms' boundary value as given, and remeshed both ears
+  // shared one arm's: one arm then hung off another branch of the Reeb graph, and the shoulder joint and the
+  // chest's junction were 0.087 and 0.061 of the diagonal apart. Measured: 18 / 18 joints, 0.0157 of the diagonal
+  // apart with groups by distance; with mirror twins (group_mirror_twins.h) the same three pairs on both
+  // triangulations (ears, arms, feet), 18 / 18 joints, 0.0085 apart.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
+  const std::vector<double> factor{0.993798, 0.918200, 0.915982, 1.059364, 0.917884, 0.952674,
+                                   1.012739, 0.989574, 1.005966, 1.052286, 0.962803, 0.912141};
+  ASSERT_EQ(d.poses.size(), factor.size());
+  std::vector<size_t> all(d.poses.size());
+  std::iota(all.begin(), all.end(), size_t{0});
+  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
+  std::vector<const Mesh*> given, poses;
+  for (const Mesh& m : d.poses) given.push_back(&m);
+  for (const Mesh& m : remeshed) poses.push_back(&m);
+  const int remeshed_source =
+      ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  const ExtractResult a = extract_skeleton(given, d.source_vertex), b = extract_skeleton(poses, remeshed_source);
+  // Each remeshed extremity is the given one nearest it on the reference pose.
+  ASSERT_EQ(a.constraints.size(), b.constraints.size());
+  const size_t n = a.constraints.size();
+  std::vector<size_t> same(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::RowVector3d x = remeshed[0].V().row(b.constraints[i].vertex);
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < n; ++j) {
+      const double dist = (d.poses[0].V().row(a.constraints[j].vertex) - x).norm();
+      if (dist < best) best = dist, same[i] = j;
+    }
+  }
+  int pairs = 0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      const bool together = b.constraints[i].symmetry_group == b.constraints[j].symmetry_group;
+      pairs += together;
+      EXPECT_EQ(together, a.constraints[same[i]].symmetry_group == a.constraints[same[j]].symmetry_group)
+          << "remeshed extremities " << i << " and " << j;
+    }
+  const double apart = mean_joints_apart(a, b, d.poses);
+  std::printf("cheburashka (benchmark seed 8): %zu extremities, %d twin pairs, %zu / %zu joints as given / "
+              "remeshed, %.4f of the diagonal apart\n",
+              n, pairs, a.joints.size(), b.joints.size(), apart);
+  EXPECT_EQ(pairs, 3);  // ears, arms, feet
+  EXPECT_LT(apart, 0.010);
 }
 
 TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithTheMeanCurvatureChange) {

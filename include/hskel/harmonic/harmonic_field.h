@@ -104,6 +104,11 @@ std::vector<Extremity> find_extremities(const Mesh& mesh, const MeshOperators& o
                                         int source, const Eigen::VectorXd& from_source,
                                         const HarmonicFieldOptions& options = {});
 
+// Each extremity's value: the mean p of its symmetry group, divided by the largest such mean (step 3's values
+// for whatever grouping is set). Throws InvalidInput when an extremity has no group, SolverFailure when no value
+// is positive.
+void assign_boundary_values(std::vector<Extremity>& extremities);
+
 // f with L f = 0, f(source) = 0, f(e.vertex) = e.value; values are used as given (normalise them first).
 // NaN outside the source's component. Throws InvalidInput when a constraint vertex is out of range or not
 // in the source's component. `L` and `elimination_order` are the mesh's; where options.constraint_max_edge asks

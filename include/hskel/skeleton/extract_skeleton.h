@@ -176,9 +176,15 @@ struct ExtractOptions {
   double junction_reach = 0.75;
   // A valence-2 joint whose bones make an angle above this in every pose is dropped (paper: 160 degrees).
   double angle_threshold_degrees = 160.0;
-  // Leaf branches of one symmetry group share their joints only when their extremities' geodesic-distance
-  // descriptors (distance_quantiles on the reference) differ by less than this (relative): mirror twins.
+  // Extremities whose geodesic-distance descriptors (distance_quantiles on the reference) differ by less than this
+  // (relative) are mirror twins: one symmetry group (twin_groups), and their leaf branches share their joints.
   double mirror_tolerance = 0.05;
+  // Symmetry groups (the extremities sharing a boundary value): true, the mirror twins, each pair a group and
+  // every other extremity alone, twins' distances to the source within twin_distance_tolerance (relative) of each
+  // other (group_mirror_twins.h); false, the paper's, every extremity within harmonic.symmetry_tolerance of a
+  // group's nearest member (find_extremities).
+  bool twin_groups = true;
+  double twin_distance_tolerance = 0.1;
   bool refine = true;                     // stage 7
   // Poses are processed on up to this many threads (0 = all cores); the reporter is only called from the
   // calling thread.

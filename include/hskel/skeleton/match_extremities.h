@@ -87,9 +87,11 @@ struct ReferenceExtremities {
   // symmetry groups. A pose tests them only where its assignment nearly ties.
   std::vector<MirrorPair> alike_pairs;
 };
+// `distances` (optional): each extremity's geodesic distance field on the reference, when already computed.
 ReferenceExtremities reference_extremities(const PoseGeometry& reference, int reference_source,
                                            const std::vector<Extremity>& extremities, int quantiles = 24,
-                                           double mirror_tolerance = 0.05);
+                                           double mirror_tolerance = 0.05,
+                                           std::vector<Eigen::VectorXd> distances = {});
 
 // Two extremities matched to one limb. The assignment weighs each extremity on its own, so it can take two
 // Poisson maxima of one hand and leave the other hand's unused. Geodesic distances between extremities are
