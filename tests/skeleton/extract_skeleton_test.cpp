@@ -557,7 +557,8 @@ std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
   return out;
 }
 
-// A shared set as given and with its poses remeshed (remesh_each), with the source on both.
+// A shared set as given and with its poses remeshed, with the source on both: by remesh_each, or by the
+// benchmark's rule with one edge-length factor per pose (test::remesh_like_the_benchmark; a seed's factors).
 struct GivenAndRemeshed {
   BenchmarkDataset d;
   std::vector<Mesh> remeshed;
@@ -565,10 +566,17 @@ struct GivenAndRemeshed {
   int given_source = -1, remeshed_source = -1;
 };
 
-GivenAndRemeshed given_and_remeshed(const std::string& data, const std::string& name) {
+GivenAndRemeshed given_and_remeshed(const std::string& data, const std::string& name,
+                                    const std::vector<double>& benchmark_factor = {}) {
   GivenAndRemeshed r;
   r.d = load_shared_datasets(data, {name})[0];
-  r.remeshed = remesh_each(r.d.poses);
+  if (benchmark_factor.empty()) {
+    r.remeshed = remesh_each(r.d.poses);
+  } else {
+    std::vector<size_t> all(r.d.poses.size());
+    std::iota(all.begin(), all.end(), size_t{0});
+    r.remeshed = test::remesh_like_the_benchmark(r.d, all, benchmark_factor);
+  }
   for (const Mesh& m : r.d.poses) r.given.push_back(&m);
   for (const Mesh& m : r.remeshed) r.poses.push_back(&m);
   r.given_source = r.d.source_vertex >= 0 ? r.d.source_vertex : choose_source(pose_geometry(r.d.poses[0])).vertex;
@@ -830,26 +838,16 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // (ExtractOptions::joint_chain_reach), its joints agree. On the benchmark's seed-3 triangulations (edge lengths
   // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
   // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only, 0.0066
-  // before the eighteenth session made D the mean curvature change over the poses, 0.0063 since.
+  // before the eighteenth session made D the mean curvature change over the poses, 0.0063 then, 0.0055 in the
+  // twentieth session (the same with and without its twin groups).
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"lion"})[0];
-  const std::vector<double> factor{1.094976, 0.967511, 1.010851, 0.978233, 1.083071, 0.991862};
-  ASSERT_EQ(d.poses.size(), factor.size());
-  std::vector<size_t> all(d.poses.size());
-  std::iota(all.begin(), all.end(), size_t{0});
-  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
-  std::vector<const Mesh*> given, poses;
-  for (const Mesh& m : d.poses) given.push_back(&m);
-  for (const Mesh& m : remeshed) poses.push_back(&m);
-  const int source = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
-  const int remeshed_source =
-      ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(source).transpose());
-  const ExtractResult a = extract_skeleton(given, source), b = extract_skeleton(poses, remeshed_source);
-  const double apart = mean_joints_apart(a, b, d.poses);
+  const GivenAndRemeshed s =
+      given_and_remeshed(data, "lion", {1.094976, 0.967511, 1.010851, 0.978233, 1.083071, 0.991862});
+  const BothRuns r = extract_both(s);
   std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
-              a.joints.size(), b.joints.size(), apart);
-  EXPECT_LT(apart, 0.0100);
+              r.given.joints.size(), r.remeshed.joints.size(), r.apart);
+  EXPECT_LT(r.apart, 0.0100);
 }
 
 TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshing) {
@@ -862,28 +860,20 @@ TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshin
   // triangulations (ears, arms, feet), 18 / 18 joints, 0.0085 apart.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
-  const std::vector<double> factor{0.993798, 0.918200, 0.915982, 1.059364, 0.917884, 0.952674,
-                                   1.012739, 0.989574, 1.005966, 1.052286, 0.962803, 0.912141};
-  ASSERT_EQ(d.poses.size(), factor.size());
-  std::vector<size_t> all(d.poses.size());
-  std::iota(all.begin(), all.end(), size_t{0});
-  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
-  std::vector<const Mesh*> given, poses;
-  for (const Mesh& m : d.poses) given.push_back(&m);
-  for (const Mesh& m : remeshed) poses.push_back(&m);
-  const int remeshed_source =
-      ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-  const ExtractResult a = extract_skeleton(given, d.source_vertex), b = extract_skeleton(poses, remeshed_source);
+  const GivenAndRemeshed s =
+      given_and_remeshed(data, "cheburashka", {0.993798, 0.918200, 0.915982, 1.059364, 0.917884, 0.952674,
+                                               1.012739, 0.989574, 1.005966, 1.052286, 0.962803, 0.912141});
+  const BothRuns r = extract_both(s);
+  const ExtractResult &a = r.given, &b = r.remeshed;
   // Each remeshed extremity is the given one nearest it on the reference pose.
   ASSERT_EQ(a.constraints.size(), b.constraints.size());
   const size_t n = a.constraints.size();
   std::vector<size_t> same(n);
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::RowVector3d x = remeshed[0].V().row(b.constraints[i].vertex);
+    const Eigen::RowVector3d x = s.remeshed[0].V().row(b.constraints[i].vertex);
     double best = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < n; ++j) {
-      const double dist = (d.poses[0].V().row(a.constraints[j].vertex) - x).norm();
+      const double dist = (s.d.poses[0].V().row(a.constraints[j].vertex) - x).norm();
       if (dist < best) best = dist, same[i] = j;
     }
   }
@@ -895,7 +885,7 @@ TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshin
       EXPECT_EQ(together, a.constraints[same[i]].symmetry_group == a.constraints[same[j]].symmetry_group)
           << "remeshed extremities " << i << " and " << j;
     }
-  const double apart = mean_joints_apart(a, b, d.poses);
+  const double apart = r.apart;
   std::printf("cheburashka (benchmark seed 8): %zu extremities, %d twin pairs, %zu / %zu joints as given / "
               "remeshed, %.4f of the diagonal apart\n",
               n, pairs, a.joints.size(), b.joints.size(), apart);
