@@ -7,7 +7,8 @@
 //                      of a noisy p without a mesh-dependent radius), then clustered: a maximum within
 //                      cluster_radius x sqrt(area) (geodesic) of a higher kept one joins its cluster.
 //   3. Symmetry        extremities whose geodesic distance to the source differs by at most
-//                      symmetry_tolerance (relative) share one boundary value: the mean of their p.
+//                      symmetry_tolerance (relative) share one boundary value: the mean of their p. (The
+//                      skeleton extraction regroups them by mirror twins instead: group_mirror_twins.h.)
 //   4. Harmonic        L f = 0 with f(source) = 0 and f(extremity) = its value, normalised to [0, 1] by the
 //                      largest value.
 // Constraint discs: a Dirichlet value on a single vertex makes the discrete solution behave like log(r / h)

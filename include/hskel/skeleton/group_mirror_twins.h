@@ -9,8 +9,8 @@
 // joint and the chest's junction were 0.087 and 0.061 of the diagonal apart between the two runs.
 //
 // Here a group is a pair of mirror twins or a single extremity. Twins are told by their geodesic-distance
-// descriptors (distance_quantiles on the reference, pose_geometry.h), which remeshing barely moves (true twins on
-// the shared sets: 0.017-0.04 relative; the cheburashka's ears from its feet: 0.065-0.086), and must lie at
+// descriptors (distance_quantiles on the reference, pose_geometry.h), which tell twins from look-alikes (the
+// cheburashka's ears 0.029 apart and its arms 0.017, relative; an ear and a foot 0.065-0.086), and must lie at
 // nearly the same distance from the source. Extremities at a similar distance that are no twins (a horse's tail
 // beside its hind hooves, a figure's hands beside its ears) keep values of their own. Measured on the benchmark
 // (ten shared sets, seeds 1-10, docs/benchmarks.md): triangulation invariance 0.0064 -> 0.0061 of the diagonal,
