@@ -2,13 +2,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "hskel/core/error.h"
 
 namespace hskel {
+
+std::vector<std::pair<int, int>> nearest_descriptor_pairs(const std::vector<int>& members,
+                                                          const std::vector<Eigen::VectorXd>& descriptors,
+                                                          double tolerance,
+                                                          const std::function<bool(int, int)>& admissible) {
+  for (int m : members)
+    if (m < 0 || m >= static_cast<int>(descriptors.size()))
+      throw InvalidInput("nearest_descriptor_pairs: member " + std::to_string(m) + " has no descriptor");
+  std::vector<int> left = members;
+  std::vector<std::pair<int, int>> pairs;
+  while (left.size() >= 2) {
+    double best = std::numeric_limits<double>::infinity();
+    size_t bi = 0, bj = 0;
+    for (size_t i = 0; i < left.size(); ++i)
+      for (size_t j = i + 1; j < left.size(); ++j) {
+        if (admissible && !admissible(left[i], left[j])) continue;
+        const Eigen::VectorXd& qa = descriptors[left[i]];
+        const Eigen::VectorXd& qb = descriptors[left[j]];
+        const double d = (qa - qb).norm() / std::max(qb.norm(), std::numeric_limits<double>::min());
+        if (d < best) best = d, bi = i, bj = j;
+      }
+    if (!(best < tolerance)) break;
+    pairs.emplace_back(left[bi], left[bj]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(bj));
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(bi));
+  }
+  return pairs;
+}
 
 int group_mirror_twins(std::vector<Extremity>& extremities, const std::vector<Eigen::VectorXd>& descriptors,
                        double mirror_tolerance, double distance_tolerance) {
@@ -19,28 +50,16 @@ int group_mirror_twins(std::vector<Extremity>& extremities, const std::vector<Ei
   if (!(mirror_tolerance >= 0.0 && std::isfinite(mirror_tolerance)) ||
       !(distance_tolerance >= 0.0 && std::isfinite(distance_tolerance)))
     throw InvalidInput("group_mirror_twins: the tolerances must be finite and >= 0");
-  // Each extremity starts as its own group, named by its index; a pair takes its first member's name.
-  std::vector<int> name(n);
-  std::iota(name.begin(), name.end(), 0);
-  std::vector<bool> paired(n, false);
-  int pairs = 0;
-  while (true) {
-    double best = std::numeric_limits<double>::infinity();
-    int ba = -1, bb = -1;
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        if (paired[a] || paired[b]) continue;
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  const std::vector<std::pair<int, int>> pairs =
+      nearest_descriptor_pairs(all, descriptors, mirror_tolerance, [&](int a, int b) {
         const double ga = extremities[a].geodesic, gb = extremities[b].geodesic;
-        if (!(std::abs(ga - gb) <= distance_tolerance * std::min(ga, gb))) continue;
-        const double d = (descriptors[a] - descriptors[b]).norm() /
-                         std::max(descriptors[b].norm(), std::numeric_limits<double>::min());
-        if (d < mirror_tolerance && d < best) best = d, ba = a, bb = b;
-      }
-    if (ba < 0) break;
-    paired[ba] = paired[bb] = true;
-    name[bb] = ba;
-    ++pairs;
-  }
+        return std::abs(ga - gb) <= distance_tolerance * std::min(ga, gb);
+      });
+  // Each extremity is its own group, named by its index; a pair takes its first member's name.
+  std::vector<int> name = all;
+  for (const auto& [a, b] : pairs) name[b] = a;
   // Number the groups by the distance of their nearest member to the source.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -53,7 +72,7 @@ int group_mirror_twins(std::vector<Extremity>& extremities, const std::vector<Ei
     extremities[i].symmetry_group = group_of_name[name[i]];
   }
   assign_boundary_values(extremities);
-  return pairs;
+  return static_cast<int>(pairs.size());
 }
 
 }  // namespace hskel

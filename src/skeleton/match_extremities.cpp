@@ -14,6 +14,7 @@
 #include "hskel/core/error.h"
 #include "hskel/geometry/gradient.h"
 #include "hskel/geometry/vertex_normals.h"
+#include "hskel/skeleton/group_mirror_twins.h"
 
 namespace hskel {
 
@@ -92,26 +93,12 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   // Twins within a group (any size: a horse's tail shares its hind hooves' distance to the nose): the two
   // members with the nearest descriptors, if within the tolerance, then the next two, and so on.
   std::vector<MirrorPair> pairs;  // the twins, then the alike pairs
-  for (const auto& [g, members] : groups) {
-    std::vector<int> left = members;
-    while (left.size() >= 2) {
-      double best = std::numeric_limits<double>::infinity();
-      size_t bi = 0, bj = 0;
-      for (size_t i = 0; i < left.size(); ++i)
-        for (size_t j = i + 1; j < left.size(); ++j) {
-          const Eigen::VectorXd& qa = r.descriptor[left[i]];
-          const Eigen::VectorXd& qb = r.descriptor[left[j]];
-          const double d = (qa - qb).norm() / std::max(qb.norm(), std::numeric_limits<double>::min());
-          if (d < best) best = d, bi = i, bj = j;
-        }
-      if (!(best < mirror_tolerance)) break;
+  for (const auto& [g, members] : groups)
+    for (const auto& [a, b] : nearest_descriptor_pairs(members, r.descriptor, mirror_tolerance)) {
       MirrorPair p;
-      p.a = left[bi], p.b = left[bj];
+      p.a = a, p.b = b;
       pairs.push_back(p);
-      left.erase(left.begin() + bj);
-      left.erase(left.begin() + bi);
     }
-  }
   // Pairs alike enough to be confused in a pose (ReferenceExtremities::alike_pairs).
   const size_t n_twins = pairs.size();
   {

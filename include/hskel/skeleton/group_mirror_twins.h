@@ -19,11 +19,21 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "hskel/harmonic/harmonic_field.h"
 
 namespace hskel {
+
+// Mirror twins among `members` (indices into `descriptors`), nearest first: the two whose descriptors are nearest
+// (relative difference (a - b).norm() / b.norm(), a before b in `members`), if under `tolerance` and
+// `admissible(a, b)` (when set), then the next two among the rest, and so on.
+std::vector<std::pair<int, int>> nearest_descriptor_pairs(const std::vector<int>& members,
+                                                          const std::vector<Eigen::VectorXd>& descriptors,
+                                                          double tolerance,
+                                                          const std::function<bool(int, int)>& admissible = {});
 
 // Regroups `extremities` (their symmetry_group and value): the two extremities with the nearest descriptors
 // (relative difference (a - b).norm() / b.norm()) form a group when that difference is under mirror_tolerance and
