@@ -95,7 +95,7 @@ struct Tips {
   std::vector<double> mean_distance;        // area-weighted mean geodesic distance from the tip / sqrt(area)
 };
 
-Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
+Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest_samples) {
   const Mesh& m = *g.mesh;
   // Farthest-point samples, starting from the main component's first vertex.
   int start = 0;
@@ -103,7 +103,7 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o) {
   std::vector<int> samples;
   Eigen::VectorXd nearest = g.geodesic->distance({start});
   Eigen::VectorXd centricity = Eigen::VectorXd::Zero(m.num_vertices());
-  for (int s = 0; s < o.farthest_samples; ++s) {
+  for (int s = 0; s < farthest_samples; ++s) {
     int far = start;
     double best = -1.0;
     for (int i = 0; i < m.num_vertices(); ++i)
@@ -224,6 +224,9 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (!(pair_tolerance >= 0.0)) return fail("pair_tolerance must be >= 0");
   if (!(head_radius > 0.0)) return fail("head_radius must be > 0");
   if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
+  if (retry_samples < 1 || retry_samples > 64) return fail("retry_samples must be in [1, 64]");
+  if (!(midline_tolerance > 0.0)) return fail("midline_tolerance must be > 0");
+  if (!(end_radius >= 0.0 && std::isfinite(end_radius))) return fail("end_radius must be finite and >= 0");
   for (double f : bulk_radii)
     if (!(f > 0.0 && std::isfinite(f))) return fail("bulk_radii must be finite and > 0");
   if (refine_samples < 0 || refine_samples > 1000) return fail("refine_samples must be in [0, 1000]");
@@ -236,7 +239,7 @@ bool MapSourceOptions::is_valid(std::string* why) const {
 std::vector<int> surface_tips(const PoseGeometry& g, const MapSourceOptions& options) {
   std::string why;
   if (!options.is_valid(&why)) throw InvalidInput("map source options: " + why);
-  return compute_tips(g, options).vertex;
+  return compute_tips(g, options, options.farthest_samples).vertex;
 }
 
 // What a SourceMapper computes once: the reference's tips and the source's distances and descriptor.
@@ -268,7 +271,7 @@ const SourceMapper::Reference& SourceMapper::reference() const {
   std::call_once(ref_->computed, [&] {
     Reference& r = *ref_;
     const PoseGeometry& ref = *r.geometry;
-    r.tips = compute_tips(ref, r.options);
+    r.tips = compute_tips(ref, r.options, r.options.farthest_samples);
     r.ds = ref.geodesic->distance({r.source});
     r.shape = point_shape(ref, r.ds, r.options);
   });
@@ -284,7 +287,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   const Tips& rt = computed.tips;
   const Eigen::VectorXd& ds = computed.ds;
   const PointShape& source_shape = computed.shape;
-  const Tips pt = compute_tips(pose, o);
+  const Tips pt = compute_tips(pose, o, o.farthest_samples);
   if (pt.vertex.empty() || rt.vertex.empty()) throw InvalidInput("map_source: a pose has no protrusion tip");
 
   const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
@@ -418,11 +421,23 @@ SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& 
   return SourceMapper(ref, source, o).map(pose);
 }
 
-AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
-  std::string why;
-  if (!o.is_valid(&why)) throw InvalidInput("map source options: " + why);
-  const Tips t = compute_tips(g, o);
-  if (t.vertex.empty()) throw InvalidInput("choose_source: the shape has no protrusion tip");
+namespace {
+
+// An end of the body's axis: unpaired tips on the symmetry plane near each other.
+struct AxisEnd {
+  int eldest = -1, tips = 0;  // its most persistent tip, its number of tips
+};
+
+struct AxisEnds {
+  Tips tips;
+  std::vector<AxisEnd> ends;  // most persistent first
+};
+
+// choose_source's candidates among the tips of a centricity of `samples` farthest-point samples.
+AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples) {
+  AxisEnds r;
+  r.tips = compute_tips(g, o, samples);
+  const Tips& t = r.tips;
   const int n = static_cast<int>(t.vertex.size());
   // Mirror twins have near-equal distance descriptors and near-equal bulk; a cow's nose and chin have
   // descriptors 4.6% apart but 35% different bulk.
@@ -430,6 +445,16 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
     return relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
            std::abs(std::log(t.shape[i].head_bulk / t.shape[j].head_bulk)) < o.pair_bulk_tolerance;
   };
+  std::vector<int> nearest(n, -1);  // by descriptor
+  for (int i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double e = relative_error(t.shape[i].descriptor, t.shape[j].descriptor);
+      if (e < best) best = e, nearest[i] = j;
+    }
+  }
+  auto mutual_twins = [&](int i) { return nearest[i] >= 0 && nearest[nearest[i]] == i && twins(i, nearest[i]); };
   std::vector<int> unpaired;
   for (int i = 0; i < n; ++i) {
     bool paired = false;
@@ -442,41 +467,112 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   // ears, which are 0.002 apart; the tail, the only unpaired tip, became the source on the benchmark's seed 5).
   // Twins are then also each other's nearest tips by descriptor.
   if (unpaired.size() == 1) {
-    std::vector<int> nearest(n, -1);
-    for (int i = 0; i < n; ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < n; ++j) {
-        if (j == i) continue;
-        const double e = relative_error(t.shape[i].descriptor, t.shape[j].descriptor);
-        if (e < best) best = e, nearest[i] = j;
-      }
-    }
     std::vector<int> strict;
     for (int i = 0; i < n; ++i)
-      if (!(nearest[i] >= 0 && nearest[nearest[i]] == i && twins(i, nearest[i]))) strict.push_back(i);
+      if (!mutual_twins(i)) strict.push_back(i);
     if (strict.size() >= 2) unpaired = strict;
   }
-  if (unpaired.empty())
+  if (unpaired.empty()) return r;
+  // A tip whose twin went undetected, or whose twin's bulk a triangulation moved, is unpaired but off the symmetry
+  // plane: a remeshed cow's horns (bulk 0.0023 against 0.0033 of the area, beyond pair_bulk_tolerance) were ends
+  // of its axis. Geodesic distances are nearly invariant to the pose, so a tip on the plane is equally far from
+  // both members of every mutual pair of twins: measured 0.001-0.015 of their mean on the noses, chins and tails of
+  // the cow and the wolf (up to 0.068 on the Fox's tail), 0.30-0.33 on the cow's horns. Pairs with a member within
+  // one end's reach of the tip are left out: its local shape decides those distances (a remeshed wolf's ear and
+  // lower jaw were taken for twins, and its nose was 0.33 apart from them).
+  const double reach = o.end_radius * o.head_radius * std::sqrt(g.area);
+  std::vector<int> midline;
+  for (int i : unpaired) {
+    double asymmetry = 0.0;
+    for (int p = 0; p < n; ++p) {
+      const int q = nearest[p];
+      if (q <= p || p == i || q == i || !mutual_twins(p)) continue;
+      const double dp = t.distance[i][t.vertex[p]], dq = t.distance[i][t.vertex[q]];
+      if (std::min(dp, dq) < reach) continue;
+      asymmetry = std::max(asymmetry, std::abs(dp - dq) / (0.5 * (dp + dq)));
+    }
+    if (asymmetry < o.midline_tolerance) midline.push_back(i);
+  }
+  if (!midline.empty()) unpaired = midline;
+  // Unpaired tips near each other are one end of the body (a cow's nose and chin, one to two head radii apart; two
+  // tips of a remeshed lion's head): the second most persistent end is then the other end of the axis, not a
+  // second tip of the head, and a head with two tips is still one end when the retry below is decided. An end is
+  // its most persistent tip (its tip of lowest mean distance instead put the lion's source beside its nose on the
+  // remeshed reference, not on the given one: triangulation invariance 0.0044 -> 0.0071 over seeds 1-10).
+  // Hand-written union-find over a handful of tips.
+  const int u = static_cast<int>(unpaired.size());
+  std::vector<int> root(u);
+  for (int i = 0; i < u; ++i) root[i] = i;
+  std::function<int(int)> find = [&](int i) { return root[i] == i ? i : root[i] = find(root[i]); };
+  for (int i = 0; i < u; ++i)
+    for (int j = i + 1; j < u; ++j)
+      if (t.distance[unpaired[i]][t.vertex[unpaired[j]]] < reach) root[find(i)] = find(j);
+  std::vector<int> end_of(u, -1);
+  for (int i = 0; i < u; ++i) {
+    const int e = find(i), tip = unpaired[i];
+    if (end_of[e] < 0) end_of[e] = static_cast<int>(r.ends.size()), r.ends.push_back({tip, 0});
+    AxisEnd& end = r.ends[end_of[e]];
+    ++end.tips;
+    if (t.persistence[tip] > t.persistence[end.eldest]) end.eldest = tip;
+  }
+  std::sort(r.ends.begin(), r.ends.end(), [&](const AxisEnd& a, const AxisEnd& b) {
+    return t.persistence[a.eldest] > t.persistence[b.eldest];
+  });
+  return r;
+}
+
+}  // namespace
+
+AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
+  std::string why;
+  if (!o.is_valid(&why)) throw InvalidInput("map source options: " + why);
+  AxisEnds a = axis_ends(g, o, o.farthest_samples);
+  if (a.tips.vertex.empty()) throw InvalidInput("choose_source: the shape has no protrusion tip");
+  // A body's axis has two ends. With fewer, a tip may be hidden by the sampling: a sample on a tip lowers that
+  // tip's centricity (its distance to itself is 0), and with six samples a remeshed wolf's nose, sampled first, was
+  // no maximum at all; its tail was the only unpaired tip and became the source (the benchmark's seed 6, 0.79 of
+  // the diagonal from the nose). The tips are then found again with retry_samples. Not always: with twelve, a
+  // horse's upper and lower lip are two look-alike tips, taken for twins, and its tail was the only end; and the
+  // mapping keeps six (with twelve there the cat's and the lion's mean source errors went 0.053 -> 0.068 and
+  // 0.016 -> 0.032 over the benchmark's seeds 1-10).
+  int samples = o.farthest_samples;
+  if (a.ends.size() < 2 && o.retry_samples != o.farthest_samples) {
+    AxisEnds b = axis_ends(g, o, o.retry_samples);
+    if (b.ends.size() > a.ends.size()) a = std::move(b), samples = o.retry_samples;
+  }
+  const Tips& t = a.tips;
+  const int n = static_cast<int>(t.vertex.size());
+  if (a.ends.empty())
     return {t.vertex[0], "every tip has a mirror twin; took the tip of highest centricity (vertex " +
                              std::to_string(t.vertex[0]) + ")"};
-  if (unpaired.size() == 1)
-    return {t.vertex[unpaired[0]], "vertex " + std::to_string(t.vertex[unpaired[0]]) +
-                                       " is the only protrusion tip without a mirror twin (of " + std::to_string(n) +
-                                       " tips)"};
-  // The two most prominent unpaired tips (highest persistence) are the ends of the body's axis, a head and a
-  // tail; low bumps on the axis (a cow's rump and udder, persistence 0.08-0.24 against the head's 0.57) are
-  // left out. Of the two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured
-  // on cow, horse, cat, lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface
-  // is 6-30% below the tail's (the Fox's bushy tail is even bulkier than its head, so bulk cannot decide).
-  std::sort(unpaired.begin(), unpaired.end(), [&](int a, int b) { return t.persistence[a] > t.persistence[b]; });
-  const int a = unpaired[0], b = unpaired[1];
-  const int best = t.mean_distance[a] <= t.mean_distance[b] ? a : b, other = best == a ? b : a;
   std::ostringstream why_this;
-  why_this << std::fixed << std::setprecision(3) << "vertex " << t.vertex[best]
-           << " is the one nearer the body (mean geodesic distance " << t.mean_distance[best] << " against "
-           << t.mean_distance[other] << " x sqrt(area)) of the two most prominent of " << unpaired.size()
-           << " protrusion tips without a mirror twin (of " << n << " tips): a head, not a tail";
-  return {t.vertex[best], why_this.str()};
+  why_this << std::fixed << std::setprecision(3);
+  auto tips_of = [&](const AxisEnd& e) {
+    why_this << " (of " << n << " tips of a centricity of " << samples << " samples";
+    if (e.tips > 1)
+      why_this << "; the most persistent of " << e.tips << " tips within " << o.end_radius * o.head_radius
+               << " x sqrt(area) of each other";
+    why_this << ")";
+  };
+  if (a.ends.size() == 1) {
+    why_this << "vertex " << t.vertex[a.ends[0].eldest]
+             << " is the only protrusion tip on the symmetry plane without a mirror twin";
+    tips_of(a.ends[0]);
+    return {t.vertex[a.ends[0].eldest], why_this.str()};
+  }
+  // The two most prominent ends (highest persistence) are the ends of the body's axis, a head and a tail; low
+  // bumps on the axis (a cow's rump and udder, persistence 0.08-0.24 against the head's 0.57) are left out. Of the
+  // two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured on cow, horse, cat,
+  // lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface is 6-30% below the
+  // tail's (the Fox's bushy tail is even bulkier than its head, so bulk cannot decide).
+  const bool first = t.mean_distance[a.ends[0].eldest] <= t.mean_distance[a.ends[1].eldest];
+  const AxisEnd &head = first ? a.ends[0] : a.ends[1], &tail = first ? a.ends[1] : a.ends[0];
+  why_this << "vertex " << t.vertex[head.eldest] << " is at the end nearer the body (mean geodesic distance "
+           << t.mean_distance[head.eldest] << " against " << t.mean_distance[tail.eldest]
+           << " x sqrt(area)) of the two most prominent of " << a.ends.size()
+           << " ends of protrusion tips on the symmetry plane without a mirror twin: a head, not a tail";
+  tips_of(head);
+  return {t.vertex[head.eldest], why_this.str()};
 }
 
 }  // namespace hskel

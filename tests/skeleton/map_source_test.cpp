@@ -233,26 +233,49 @@ TEST(MapSource, CatNoseOnTheBenchmarksSeed3RemeshingOfPosesThatLowerTheHead) {
   EXPECT_LT(errors[1], 0.03) << "pose 9";
 }
 
-TEST(MapSource, AutomaticSourceIsTheWolfsNoseOnItsRemeshedReference) {
-  // The benchmark's seed-5 triangulation of the wolf's reference (edge length 1.019027 times the base). Its nose
-  // tip's descriptor is 0.043-0.044 from its ears' (which are 0.002 apart), within the twins' tolerance (0.06):
-  // taken for a twin, it left the tail as the only unpaired tip, and the tail became the source (0.78 of the
-  // diagonal from the nose). Twins are each other's nearest tips, so the nose is unpaired.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/wolf-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"wolf"})[0];
+// The automatic source on a benchmark triangulation of a shared set's reference pose (edge length `factor` times
+// the base), its distance to the nose of the pose as given (the vertex of largest z) over the bbox diagonal.
+double automatic_source_from_the_nose(const std::string& name, double factor, int seed,
+                                      const MapSourceOptions& options = {}) {
+  const std::string dir = test::shared_data("hyperspectral-skinning-gt");
+  const BenchmarkDataset d = load_shared_datasets(std::filesystem::path(dir).parent_path().string(), {name})[0];
   const Mesh& given = d.poses[0];
-  const int faces = d.remesh_faces > 0 ? d.remesh_faces : given.num_faces();
-  IsotropicRemeshOptions o;
-  o.target_edge_length = 1.019027 * 1.08 * std::sqrt(4.0 * given.area() / (std::sqrt(3.0) * faces));
-  const Mesh m = isotropic_remesh(given, o);
-  const AutoSource a = choose_source(pose_geometry(m));
+  const Mesh m = test::remesh_like_the_benchmark(d, {0}, {factor})[0];
+  const AutoSource a = choose_source(pose_geometry(m), options);
   int nose = 0;
   given.V().col(2).maxCoeff(&nose);
   const double err = (m.V().row(a.vertex) - given.V().row(nose)).norm() / given.bbox_diagonal();
-  std::printf("wolf remeshed (benchmark seed 5): automatic source %.3f of the diagonal from the nose (%s)\n", err,
-              a.reason.c_str());
-  EXPECT_LT(err, 0.05) << a.reason;
+  std::printf("%s remeshed (benchmark seed %d): automatic source %.3f of the diagonal from the nose (%s)\n",
+              name.c_str(), seed, err, a.reason.c_str());
+  return err;
+}
+
+TEST(MapSource, AutomaticSourceIsTheWolfsNoseOnItsRemeshedReference) {
+  // Seed 5 (edge length 1.019027 times the base): the nose tip's descriptor is 0.043-0.044 from its ears' (which
+  // are 0.002 apart), within the twins' tolerance (0.06): taken for a twin, it left the tail as the only unpaired
+  // tip, and the tail became the source (0.78 of the diagonal from the nose). Twins are each other's nearest tips,
+  // so the nose is unpaired.
+  // Seed 6 (0.902658): with six farthest-point samples the nose, sampled first, is no maximum of the centricity,
+  // one ear is not found either, and the tail is the only unpaired tip: it was the source, 0.794 of the diagonal
+  // from the nose. With one end of the body found, the tips are found again with twelve samples.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/wolf-all");
+  for (const auto& [seed, factor] : {std::pair<int, double>{5, 1.019027}, {6, 0.902658}})
+    EXPECT_LT(automatic_source_from_the_nose("wolf", factor, seed), 0.05) << "seed " << seed;
+}
+
+TEST(MapSource, AutomaticSourceIsOnTheCowsHeadWhenItsHornsAreNotTwins) {
+  // The benchmark's seed-6 triangulation of the cow's reference (1.042120 times the base), its tips from twelve
+  // samples: the horns' bulks are 0.0023 and 0.0033 of the area, beyond the twins' tolerance, so both horns are
+  // unpaired, and after the tail the most persistent tips: without the symmetry-plane test, a horn and the tail were
+  // the ends of the axis, and the tail, nearer the body, became the source. The horns' distances to the paired
+  // hooves are 30-33% apart. With twelve samples the chin is the head's most persistent tip (0.095 from the vertex
+  // of largest z; the nose 0.04).
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  MapSourceOptions o;
+  o.farthest_samples = 12;
+  EXPECT_LT(automatic_source_from_the_nose("cow", 1.042120, 6, o), 0.12);
+  o.midline_tolerance = 1e9;  // every unpaired tip a candidate
+  EXPECT_GT(automatic_source_from_the_nose("cow", 1.042120, 6, o), 0.3);
 }
 #endif
 
@@ -285,6 +308,15 @@ TEST(MapSource, InvalidOptionsThrow) {
     EXPECT_THROW(choose_source(g, o), InvalidInput) << "bulk radius " << r;
   }
   o = {};
+  o.retry_samples = 0;
+  EXPECT_THROW(choose_source(g, o), InvalidInput);
+  o = {};
+  o.midline_tolerance = 0.0;
+  EXPECT_THROW(choose_source(g, o), InvalidInput);
+  o = {};
+  o.end_radius = -1.0;
+  EXPECT_THROW(choose_source(g, o), InvalidInput);
+  o = {};
   o.bulk_radii.clear();  // the descriptor alone
   EXPECT_NO_THROW(SourceMapper(g, 0, o));
   EXPECT_NO_THROW(SourceMapper(g, 0, MapSourceOptions{}));
@@ -301,13 +333,14 @@ TEST(MapSource, AutomaticSourceIsTheHeadOfTheSymmetricFigure) {
 // The automatic source on the shared animals, against the hand-picked nose: each reference pose faces +z, so the
 // nose is the vertex of largest z. Before the head-or-tail rule the cow's source sat on its rump (the bulkiest
 // unpaired tip), the wolf's on its lower jaw (only 0.02 from its nose, so the wolf alone would not tell) and the
-// Fox's on its bushy tail. Measured: cow 0.038 (the front of a broad muzzle), horse 0.030, lion 0.006, wolf 0.006
-// of the diagonal; the cow's rump was 0.6 away. (The cat is not here: its nose is not a persistent tip and an ear is chosen, 0.13 off; see
-// docs/benchmarks.md.)
+// Fox's on its bushy tail. Before the retry with twelve samples the cat's was its tail (0.89 off): with six, its
+// tail was the only unpaired tip. Measured: cow 0.042 (the front of a broad muzzle), horse 0.015, lion 0.004, cat
+// 0.007, wolf 0.008 of the diagonal; the cow's rump was 0.6 away.
 TEST(MapSource, AutomaticSourceIsTheNoseOnTheSharedAnimals) {
   for (const char* rel : {"hyperspectral-skinning-gt/cow-all/cow_clean.obj", "sumner-deftransfer/horse-poses/horse-poses.obj",
                           "sumner-deftransfer/lion-poses/lion-reference.obj",
-                          "hyperspectral-skinning-gt/wolf-all/wolf_clean.obj"}) {
+                          "hyperspectral-skinning-gt/wolf-all/wolf_clean.obj",
+                          "sumner-deftransfer/cat-poses/cat-reference.obj"}) {
     HSKEL_REQUIRE_SHARED(path, rel);
     const Mesh m = read_mesh(path);
     const PoseGeometry g = pose_geometry(m);
@@ -315,6 +348,7 @@ TEST(MapSource, AutomaticSourceIsTheNoseOnTheSharedAnimals) {
     int nose = 0;
     m.V().col(2).maxCoeff(&nose);
     const double err = (m.V().row(a.vertex) - m.V().row(nose)).norm() / m.bbox_diagonal();
+    std::printf("%s: automatic source %.3f of the diagonal from the nose (%s)\n", rel, err, a.reason.c_str());
     EXPECT_LT(err, 0.05) << rel << ": " << a.reason;
   }
 }

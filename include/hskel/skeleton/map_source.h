@@ -36,6 +36,11 @@ struct MapSourceOptions {
   double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips
   double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area)
   double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio (at head_radius) of mirror tips
+  int retry_samples = 12;  // choose_source: samples of the centricity when farthest_samples show one end of the body
+  // choose_source: a tip is on the symmetry plane if its geodesic distances to the two members of every mirror pair
+  // differ by less than this fraction of their mean.
+  double midline_tolerance = 0.15;
+  double end_radius = 2.0;  // choose_source: unpaired tips closer than this many head_radius are one end of the body
   // Radii of the bulk, in head_radius: the shape cost adds |log| of each bulk's ratio to the reference's.
   std::vector<double> bulk_radii{1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0, 1.5, 2.0};
   int refine_samples = 16;         // the mapped source is refined by shape among this many vertices (0: off)
@@ -80,12 +85,15 @@ struct AutoSource {
   std::string reason;  // one line for the user
 };
 
-// Chooses a source automatically (the paper's one manual step). Tips whose descriptor has a near twin
-// (relative difference below pair_tolerance, bulk within pair_bulk_tolerance) are mirror images of each other
-// (paired feet, hands, ears); the unpaired tips lie on the intrinsic symmetry plane (nose, tail tip, top of a
-// head). The only unpaired tip is chosen; of several, the two most persistent are the ends of the body's axis
-// (head and tail) and the one of lower mean geodesic distance is chosen: a tail reaches farther from the body
-// than a head. Falls back to the tip of highest centricity when every tip is paired.
+// Chooses a source automatically (the paper's one manual step). Tips whose descriptor has a near twin (relative
+// difference below pair_tolerance, bulk within pair_bulk_tolerance) are mirror images of each other (paired feet,
+// hands, ears); the unpaired tips that lie on the intrinsic symmetry plane (midline_tolerance: equally far from both
+// members of every mirror pair) are candidates (nose, chin, tail tip, top of a head), and candidates within
+// end_radius of each other are one end of the body's axis. When the tips of the centricity of farthest_samples show
+// fewer than two ends, those of retry_samples are used if they show more. The only end is chosen; of several, the
+// two with the most persistent tips are the head and the tail, and the one whose most persistent tip has the lower
+// mean geodesic distance is chosen (a tail reaches farther from the body than a head), and that tip is the source.
+// Falls back to the tip of highest centricity when every tip is paired.
 AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& options = {});
 
 }  // namespace hskel
