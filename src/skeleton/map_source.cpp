@@ -560,16 +560,32 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
     tips_of(a.ends[0]);
     return {t.vertex[a.ends[0].eldest], why_this.str()};
   }
-  // The two most prominent ends (highest persistence) are the ends of the body's axis, a head and a tail; low
-  // bumps on the axis (a cow's rump and udder, persistence 0.08-0.24 against the head's 0.57) are left out. Of the
-  // two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured on cow, horse, cat,
-  // lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface is 6-30% below the
+  // The ends of the body's axis, a head and a tail, are the two ends farthest apart (geodesic distance between
+  // their most persistent tips, the mean of both directions). Low bumps on the axis (a cow's udder, persistence 0.22
+  // against the head's 0.42; its rump) lie between them: measured on the cow, the udder 0.95 x sqrt(area) from the
+  // nose and 0.46 from the tail, which are 1.18 apart. So are the tips of a limb whose twin went undetected: on a coarse
+  // remeshing of the running Fox (the benchmark's seed 1 with --edge-jitter 0.3, 1.14 times the base edge length),
+  // two front paws near the symmetry plane were ends, and more persistent than the nose (0.35 and 0.29 against
+  // 0.086); the two most persistent ends, the rule before, were its tail and a paw, and the paw became the source
+  // (the mean source error 0.45 of the diagonal, 19 of 35 extremities on the wrong side). Its tail and nose are
+  // 1.45 apart, the paws 1.23-1.30 from the tail.
+  size_t e0 = 0, e1 = 1;
+  double axis_length = -1.0;
+  for (size_t i = 0; i < a.ends.size(); ++i)
+    for (size_t j = i + 1; j < a.ends.size(); ++j) {
+      const int p = a.ends[i].eldest, q = a.ends[j].eldest;
+      const double d = 0.5 * (t.distance[p][t.vertex[q]] + t.distance[q][t.vertex[p]]);
+      if (d > axis_length) axis_length = d, e0 = i, e1 = j;
+    }
+  // Of the two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured on cow, horse,
+  // cat, lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface is 6-30% below the
   // tail's (the Fox's bushy tail is even bulkier than its head, so bulk cannot decide).
-  const bool first = t.mean_distance[a.ends[0].eldest] <= t.mean_distance[a.ends[1].eldest];
-  const AxisEnd &head = first ? a.ends[0] : a.ends[1], &tail = first ? a.ends[1] : a.ends[0];
+  const bool first = t.mean_distance[a.ends[e0].eldest] <= t.mean_distance[a.ends[e1].eldest];
+  const AxisEnd &head = first ? a.ends[e0] : a.ends[e1], &tail = first ? a.ends[e1] : a.ends[e0];
   why_this << "vertex " << t.vertex[head.eldest] << " is at the end nearer the body (mean geodesic distance "
            << t.mean_distance[head.eldest] << " against " << t.mean_distance[tail.eldest]
-           << " x sqrt(area)) of the two most prominent of " << a.ends.size()
+           << " x sqrt(area)) of the two farthest apart (" << axis_length / std::sqrt(g.area)
+           << " x sqrt(area)) of " << a.ends.size()
            << " ends of protrusion tips on the symmetry plane without a mirror twin: a head, not a tail";
   tips_of(head);
   return {t.vertex[head.eldest], why_this.str()};

@@ -277,6 +277,16 @@ TEST(MapSource, AutomaticSourceIsOnTheCowsHeadWhenItsHornsAreNotTwins) {
   o.midline_tolerance = 1e9;  // every unpaired tip a candidate
   EXPECT_GT(automatic_source_from_the_nose("cow", 1.042120, 6, o), 0.3);
 }
+
+TEST(MapSource, AutomaticSourceIsTheFoxsNoseWhenTwoPawsAreEnds) {
+  // The running Fox's reference remeshed as the benchmark's seed 1 does with --edge-jitter 0.3 (1.143577 times the
+  // base edge length): two front paws near the symmetry plane are unpaired, and more persistent than the nose (0.35
+  // and 0.29 against 0.086). Its ends are the tail, the two paws and the nose; the two most persistent (the rule
+  // before) were the tail and a paw, and the paw was the source, 0.42 of the diagonal from the nose. The tail and
+  // the nose are the two farthest apart (1.45 x sqrt(area); the paws 1.23-1.30 from the tail).
+  HSKEL_REQUIRE_SHARED(dir, "gltf-rigged/Fox.glb");
+  EXPECT_LT(automatic_source_from_the_nose("fox-run", 1.143577, 1), 0.05);
+}
 #endif
 
 TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {

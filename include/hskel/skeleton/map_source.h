@@ -91,8 +91,9 @@ struct AutoSource {
 // members of every mirror pair) are candidates (nose, chin, tail tip, top of a head), and candidates within
 // end_radius of each other are one end of the body's axis. When the tips of the centricity of farthest_samples show
 // fewer than two ends, those of retry_samples are used if they show more. The only end is chosen; of several, the
-// two with the most persistent tips are the head and the tail, and the one whose most persistent tip has the lower
-// mean geodesic distance is chosen (a tail reaches farther from the body than a head), and that tip is the source.
+// two farthest apart (geodesic distance between their most persistent tips) are the head and the tail, and the one
+// whose most persistent tip has the lower mean geodesic distance is chosen (a tail reaches farther from the body
+// than a head), and that tip is the source.
 // Falls back to the tip of highest centricity when every tip is paired.
 AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& options = {});
 
