@@ -313,7 +313,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     return k == R ? ref_ext.from_source : matched[k].from_source;
   };
   res.f.resize(N);
-  std::vector<int> swaps(N, 0), separated(N, 0), moved_source(N, -1);
+  std::vector<int> swaps(N, 0), separated(N, 0), moved_source(N, -1), rematched_source(N, -1);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
@@ -327,8 +327,35 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       }
       matched[k].from_source = geo[k].geodesic->distance({pr.source_vertex});
     } else {
-      matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
-                                     options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+      try {
+        matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
+                                       options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+      } catch (const InvalidInput& failure) {
+        // The matching also tests a mapped source: from a source in the wrong place no extremity's distance fits.
+        // The source is then mapped again from tips found with retry_samples farthest-point samples (as
+        // choose_source retries), and kept if the extremities match from it. Measured on the benchmark's seed 4
+        // with --edge-jitter 0.3: horse-16's pose 7 (15k faces against the reference's 40k) had its source mapped
+        // 0.10 of the diagonal below its nose (descriptor error 0.187), and an extremity's best mismatch was 0.73;
+        // mapped again, the source is 0.013 from the nose (error 0.082, largest mismatch 0.26). Each pose tip
+        // as the source, refined by shape, was tried too: the extremities matched from every one of six tips
+        // (largest mismatch 0.19-0.41), the tail's and a hoof's best, so the matching alone cannot choose a source.
+        if (pr.source_method != "descriptor") throw;
+        MapSourceOptions again = options.map_source;
+        again.farthest_samples = again.retry_samples;
+        const SourceMatch remapped = SourceMapper(geo[R], source_vertex, again).map(geo[k]);
+        try {
+          matched[k] = match_extremities(ref_ext, geo[k], remapped.vertex, options.harmonic,
+                                         options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+        } catch (const InvalidInput&) {
+          throw InvalidInput(std::string(failure.what()) + "; its source (vertex " + std::to_string(pr.source_vertex) +
+                             ", mapped with descriptor error " + std::to_string(pr.source_error) +
+                             ") may be off, and mapped again (vertex " + std::to_string(remapped.vertex) +
+                             ") the extremities did not match either: give this pose's source with --pose-sources");
+        }
+        rematched_source[k] = pr.source_vertex;
+        pr.source_vertex = remapped.vertex;
+        pr.source_error = remapped.descriptor_error;
+      }
       if (pr.source_method == "descriptor") {
         // The mapped source may sit at its twin place on the symmetry plane (the back of a round head): its reading
         // of the matched mirror pairs tells (correct_source_side.h).
@@ -342,6 +369,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
                                          options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
         }
+        if (rematched_source[k] >= 0 && !side.moved) pr.source_method = "descriptor, mapped again";
       }
       pr.extremity_vertices = matched[k].vertices;
       pr.extremity_mismatch = matched[k].max_mismatch;
@@ -354,6 +382,12 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                                  &geo[k].ops.elimination_order);
   });
   for (int k = 0; k < N; ++k) {
+    if (rematched_source[k] >= 0)
+      reporter.warn(pose_name(k) + ": the extremities did not match from the mapped source (vertex " +
+                    std::to_string(rematched_source[k]) + "); mapped again from the tips of " +
+                    std::to_string(options.map_source.retry_samples) + " samples, they match from vertex " +
+                    std::to_string(res.poses[k].source_vertex) + " (largest mismatch " +
+                    std::to_string(res.poses[k].extremity_mismatch) + "); check it, or give it with --pose-sources");
     if (moved_source[k] >= 0)
       reporter.warn(pose_name(k) + ": the mapped source (vertex " + std::to_string(moved_source[k]) +
                     ") saw the mirror pairs of extremities the other way round from the reference's; moved to vertex " +

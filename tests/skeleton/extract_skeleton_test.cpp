@@ -893,6 +893,31 @@ TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshin
   EXPECT_LT(apart, 0.010);
 }
 
+TEST(ExtractSkeleton, SourceIsMappedAgainWhenTheExtremitiesDoNotMatchFromIt) {
+  // horse-16's reference and pose 7 remeshed as the benchmark's seed 4 does with --edge-jitter 0.3 (0.701794 and
+  // 1.147861 times the base edge length: 40k and 15k faces). Pose 7's source was mapped 0.10 of the diagonal below its
+  // nose (descriptor error 0.187); from there an extremity's best mismatch was 0.73, over the 0.5 accepted, and the
+  // extraction failed. Mapped again from the tips of retry_samples farthest-point samples, the source is at the nose
+  // and the extremities match.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"horse-16"})[0];
+  const std::vector<Mesh> m = test::remesh_like_the_benchmark(d, {0, 7}, {0.701794, 1.147861});
+  const int source = ClosestPointQuery(m[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
+  ExtractOptions o;
+  o.refine = false;
+  ExtractResult r;
+  ASSERT_NO_THROW(r = extract_skeleton({&m[0], &m[1]}, source, o));
+  const double off = (m[1].V().row(r.poses[1].source_vertex) - d.poses[7].V().row(d.source_vertex)).norm() /
+                     d.poses[7].bbox_diagonal();
+  std::printf("horse-16 pose 7 (benchmark seed 4, edge jitter 0.3): source %s, %.3f of the diagonal from the nose, "
+              "largest extremity mismatch %.3f\n",
+              r.poses[1].source_method.c_str(), off, r.poses[1].extremity_mismatch);
+  EXPECT_EQ(r.poses[1].source_method, "descriptor, mapped again");
+  EXPECT_LT(off, 0.03);
+  EXPECT_LT(r.poses[1].extremity_mismatch, 0.5);
+}
+
 TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithTheMeanCurvatureChange) {
   // The benchmark's synthetic figure and its seed-1 remeshing (run_benchmark itself, CGAL's remeshing). D as the
   // largest curvature change over the poses (but for one, the paper's rule) picks up each remeshed pose's own noise:
