@@ -247,7 +247,8 @@ struct ExtractResult {
 // poses: N >= 2 meshes of one character; source_vertex: on poses[options.reference], or -1 to choose one
 // automatically (choose_source; the reason is in source_choice and reported as an info line). Throws InvalidInput
 // (bad options, fewer than 2 poses, a pose whose extremities cannot be matched: the message names the
-// pose), SolverFailure.
+// pose; when its source was mapped, it is mapped again from the tips of map_source.retry_samples samples first,
+// with a warning when that succeeds), SolverFailure.
 ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex,
                                const ExtractOptions& options = {}, const Reporter& reporter = silent_reporter());
 
