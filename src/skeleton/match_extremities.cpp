@@ -317,8 +317,13 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
   // to a settled pair's (isometry-invariant) tell a straight assignment from a crossed one relative to it; the
   // orientation cannot (a human's feet seen from its head, hands and each other: its votes for the feet are
   // 0.003-0.12 against 0.35-0.63 for the hands on the crane). For pair (i, j), over the members c of the pairs
-  // settled before it, S = sum |d0(i, c) - d(i, c)| + |d0(j, c) - d(j, c)| (distances over sqrt(area)), W the same
-  // with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S).
+  // settled before it, S = sum (d0(i, c) - d(i, c))^2 + (d0(j, c) - d(j, c))^2 (distances over sqrt(area)), W the
+  // same with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S). Squared, S - W is
+  // -2 sum (d0(i, c) - d0(j, c)) (d(i, c) - d(j, c)): which member is nearer each landmark, on the reference and on
+  // the pose. The sums of absolute differences used before are equal whenever every distance of the pose is beyond
+  // (or short of) both of the reference's: measured on the samba's pose 3 remeshed as the benchmark's seed 4 does
+  // with --edge-jitter 0.3, its feet's distances to the hands all grew, S = W = 0.170, the orientation's vote was
+  // 0.007, and the feet stayed swapped; squared, S = 0.013 against W = 0.009 and the feet swap back.
   std::vector<bool> tested(nr, false);
   std::vector<const MirrorPair*> settled;
   for (const Test& t : tests) {
@@ -333,8 +338,8 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
       for (int c : {other->a, other->b}) {
         const double ric = ref_pair(i, c), rjc = ref_pair(j, c);
         const double pic = cand_pair(col[i], col[c]), pjc = cand_pair(col[j], col[c]);
-        straight += std::abs(ric - pic) + std::abs(rjc - pjc);
-        swapped += std::abs(ric - pjc) + std::abs(rjc - pic);
+        straight += (ric - pic) * (ric - pic) + (rjc - pjc) * (rjc - pjc);
+        swapped += (ric - pjc) * (ric - pjc) + (rjc - pic) * (rjc - pic);
       }
     if (straight + swapped > 0.0) vote += kCrossWeight * (swapped - straight) / (swapped + straight);
     if (vote < 0.0) {

@@ -643,7 +643,10 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
   // settled first, tell a straight assignment from a crossed one. On the benchmark's seed-3 triangulations of the
   // crane (edge lengths 0.901666, 0.998423 and 0.921671 times the base), with the source chosen automatically, the
   // hands are no twins on the reference (an alike pair) and were tested after the feet, whose wrong sides they then
-  // followed: all four extremities of poses 1 and 6 were wrong. Now each extremity is the reference's limb.
+  // followed: all four extremities of poses 1 and 6 were wrong. On the samba's poses 0 and 3 remeshed as the
+  // benchmark's seed 4 does with --edge-jitter 0.3 (1.128817 and 1.091731 times the base), pose 3's feet are all
+  // farther from the hands than the reference's, and the cross distances' sums of absolute differences tied (0.170
+  // both): the feet stayed swapped. Now each extremity is the reference's limb.
   HSKEL_REQUIRE_SHARED(dir, "vlasic-mesh-animation/crane");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   struct Case {
@@ -659,7 +662,8 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
   };
   const std::vector<Case> cases{{"crane", {0, 4, 6}, by_index({0, 4, 6}), false},
                                 {"samba", {0, 2, 4}, by_index({0, 2, 4}), false},
-                                {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true}};
+                                {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true},
+                                {"samba", {0, 3}, {1.128817, 1.091731}, true}};
   for (const Case& c : cases) {
     const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
     const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, c.picked, c.factor);

@@ -17,7 +17,9 @@
 // poses of the ten shared sets (407 extremity-pose pairs per benchmark seed, sides known from the original poses'
 // shared triangulation): 104 on the wrong side with the source alone and twins only in groups of exactly two; 8
 // with every extremity voting (crane and samba, 4 each, on each of seeds 1-3); with the cross distances 0 on seeds 1
-// and 2, 2 on seed 3 (a cat pose whose source was mapped 0.12 of the diagonal off).
+// and 2, 2 on seed 3 (a cat pose whose source was mapped 0.12 of the diagonal off). With the distances compared by
+// squared differences (the sums of absolute ones can tie): 0 on every one of the benchmark's seeds 1-10, and at
+// --edge-jitter 0.3 2 -> 0 over seeds 1-10 (the samba's seed 4).
 
 #pragma once
 
