@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -69,6 +71,10 @@ constexpr double kAmbiguity = 0.35;
 // remeshing), whose feet swapped sides in 2 poses each: every side right from 3 to 10; 2 leaves 2 of the samba's
 // feet wrong, 15 swaps 4 of the horse gallop's hooves.
 constexpr double kCrossWeight = 5.0;
+
+// A cluster of nearly tied extremities is assigned again when another permutation of its candidates has at most this
+// fraction of the current one's pairwise-distance inconsistency.
+constexpr double kClusterGain = 0.5;
 
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
                                            const std::vector<Extremity>& extremities, int quantiles,
@@ -263,6 +269,70 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
   out.separated = separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col);
   if (out.separated > 0)
     for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
+  // Near ties across symmetry groups: a cow's two hind hooves and its tail are about as far from the nose, with
+  // alike descriptors, and when a pose raises the tail each of the three fits each candidate within 0.06-0.14
+  // (measured: its pose 2 on the benchmark's seed 1 with --edge-jitter 0.5). The assignment then put one hoof's
+  // constraint on the tail, the tail's on the other hoof and that hoof's on the first: a cycle of three, which no
+  // swap of two mends. Extremities are clustered when each could take the other's candidate within kAmbiguity of its
+  // own cost; in a cluster of 3 to 6 with members of more than one symmetry group (a pair is the mirror tests' below)
+  // every permutation of the cluster's candidates within kAmbiguity of the assignment's cost is scored by the
+  // summed squared difference of its geodesic distances (to the other extremities and within the cluster) from the
+  // reference's, and the best replaces the assignment if it halves that sum (the cow: 0.147 -> 0.059). Mirror twins
+  // in a cluster are ordered again by the tests below. A handful of extremities: enumerated by hand.
+  {
+    std::vector<int> root(nr);
+    std::iota(root.begin(), root.end(), 0);
+    std::function<int(int)> find = [&](int x) { return root[x] == x ? x : root[x] = find(root[x]); };
+    for (int i = 0; i < nr; ++i)
+      for (int k = i + 1; k < nr; ++k)
+        if (cost(i, col[k]) < cost(i, col[i]) + kAmbiguity && cost(k, col[i]) < cost(k, col[k]) + kAmbiguity &&
+            cost(i, col[k]) <= max_mismatch && cost(k, col[i]) <= max_mismatch)
+          root[find(i)] = find(k);
+    bool moved = false;
+    for (int r0 = 0; r0 < nr; ++r0) {
+      std::vector<int> members;
+      for (int i = 0; i < nr; ++i)
+        if (find(i) == r0) members.push_back(i);
+      const int m = static_cast<int>(members.size());
+      if (m < 3 || m > 6) continue;
+      bool groups = false;
+      for (int i : members) groups |= ref_ext[i].symmetry_group != ref_ext[members[0]].symmetry_group;
+      if (!groups) continue;
+      auto inconsistency = [&](const std::vector<int>& taken) {  // taken[a]: the candidate of members[a]
+        double e = 0.0;
+        for (int a = 0; a < m; ++a) {
+          const int i = members[a];
+          for (int c = 0; c < nr; ++c)
+            if (find(c) != r0) e += std::pow(ref_pair(i, c) - cand_pair(taken[a], col[c]), 2);
+          for (int b = a + 1; b < m; ++b) e += std::pow(ref_pair(i, members[b]) - cand_pair(taken[a], taken[b]), 2);
+        }
+        return e;
+      };
+      std::vector<int> now;
+      double unary = 0.0;
+      for (int i : members) now.push_back(col[i]), unary += cost(i, col[i]);
+      const double e0 = inconsistency(now);
+      std::vector<int> perm = now, best = now;
+      std::sort(perm.begin(), perm.end());
+      double best_e = e0;
+      do {
+        double u = 0.0;
+        bool fits = true;
+        for (int a = 0; a < m; ++a) u += cost(members[a], perm[a]), fits &= cost(members[a], perm[a]) <= max_mismatch;
+        if (!fits || u > unary + kAmbiguity) continue;
+        const double e = inconsistency(perm);
+        if (e < best_e) best_e = e, best = perm;
+      } while (std::next_permutation(perm.begin(), perm.end()));
+      if (best != now && best_e < kClusterGain * e0) {
+        for (int a = 0; a < m; ++a) col[members[a]] = best[a];
+        moved = true;
+      }
+    }
+    if (moved) {
+      out.max_mismatch = 0.0;
+      for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
+    }
+  }
   // The orientation vote of a pair as assigned now: each landmark votes for its reading, weighted by how clear the
   // orientation is there on the reference and on the pose; > 0 keeps the assignment, < 0 swaps it.
   auto orientation_vote = [&](const MirrorPair& mp) {

@@ -599,6 +599,25 @@ BothRuns extract_both(const GivenAndRemeshed& s, const ExtractOptions& o = {}) {
   return r;
 }
 
+// Each extremity of the remeshed poses lies on the reference's limb. The poses as given share one triangulation, so
+// the reference's extremity is one material point in all of them, and each remeshed pose's extremity must lie within
+// `tolerance` of the diagonal of it (else it is another limb's: left and right swapped, or a hoof taken for the tail).
+void expect_extremities_on_their_limbs(const BenchmarkDataset& d, const std::vector<size_t>& picked,
+                                       const std::vector<Mesh>& remeshed, const ExtractResult& r,
+                                       const std::string& label, double tolerance = 0.05) {
+  std::vector<std::unique_ptr<ClosestPointQuery>> given;
+  for (size_t k : picked) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[k]));
+  for (size_t e = 0; e < r.constraints.size(); ++e) {
+    const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
+    for (size_t i = 1; i < picked.size(); ++i) {
+      const Mesh& given_pose = d.poses[picked[i]];
+      const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
+      EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), tolerance * given_pose.bbox_diagonal())
+          << label << ": extremity " << e << " in pose " << picked[i] << " is another limb's";
+    }
+  }
+}
+
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
   // triangulation. The hind hooves share their distance to the nose with the tail (one distance group of three,
@@ -622,18 +641,7 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   ExtractOptions o;
   o.refine = false;
   const ExtractResult r = extract_skeleton(poses, source, o);
-  std::vector<std::unique_ptr<ClosestPointQuery>> given;
-  for (size_t i = 0; i < picked.size(); ++i) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[picked[i]]));
-  for (size_t e = 0; e < r.constraints.size(); ++e) {
-    // The material point of the reference's extremity, by index on the shared triangulation.
-    const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
-    for (size_t i = 1; i < picked.size(); ++i) {
-      const Mesh& given_pose = d.poses[picked[i]];
-      const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
-      EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), 0.05 * given_pose.bbox_diagonal())
-          << "extremity " << e << " in pose " << picked[i] << " is another limb's (left and right swapped?)";
-    }
-  }
+  expect_extremities_on_their_limbs(d, picked, remeshed, r, "horse-16");
 }
 
 TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
@@ -678,19 +686,28 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
     o.refine = false;
     const ExtractResult r = extract_skeleton(poses, source, o);
     ASSERT_EQ(r.constraints.size(), 4u) << c.name << ": feet and hands";
-    std::vector<std::unique_ptr<ClosestPointQuery>> given;
-    for (size_t k : c.picked) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[k]));
-    for (size_t e = 0; e < r.constraints.size(); ++e) {
-      const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
-      for (size_t i = 1; i < c.picked.size(); ++i) {
-        const Mesh& given_pose = d.poses[c.picked[i]];
-        const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
-        EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), 0.05 * given_pose.bbox_diagonal())
-            << c.name << (c.automatic_source ? " (automatic source)" : "") << ": extremity " << e << " in pose "
-            << c.picked[i] << " is another limb's (left and right swapped?)";
-      }
-    }
+    expect_extremities_on_their_limbs(d, c.picked, remeshed, r,
+                                      c.name + (c.automatic_source ? " (automatic source)" : ""));
   }
+}
+
+TEST(ExtractSkeleton, NearlyTiedExtremitiesAreAssignedByTheirDistancesToTheOthers) {
+  // The cow's reference and pose 2 remeshed as the benchmark's seed 1 does with --edge-jitter 0.5 (1.373850 and
+  // 1.442955 times the base edge length). Pose 2 raises its tail: its two hind hooves and its tail fit each of the
+  // three extremities within 0.06-0.14, and the assignment cycled them (one hoof's constraint on the tail, the
+  // tail's on the other hoof: 0.41-0.43 of the diagonal from their points). Their geodesic distances to the other
+  // extremities tell them apart. A raised hoof's extremity lies up to 0.055 of the diagonal from the reference's point
+  // on the same hoof, hence a tolerance of 0.1.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
+  const std::vector<size_t> picked{0, 2};
+  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, {1.373850, 1.442955});
+  ExtractOptions o;
+  o.refine = false;
+  const ExtractResult r = extract_skeleton({&remeshed[0], &remeshed[1]}, -1, o);
+  ASSERT_EQ(r.constraints.size(), 10u) << "hooves, tail, horns, ears and udder";
+  expect_extremities_on_their_limbs(d, picked, remeshed, r, "cow", 0.1);
 }
 
 TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
