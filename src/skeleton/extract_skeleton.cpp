@@ -314,6 +314,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   };
   res.f.resize(N);
   std::vector<int> swaps(N, 0), separated(N, 0), moved_source(N, -1), rematched_source(N, -1);
+  // The second mapping below, for a pose whose extremities do not match from its mapped source: one mapper for
+  // every such pose, whose reference side is computed on first use only.
+  MapSourceOptions remap_options = options.map_source;
+  remap_options.farthest_samples = remap_options.retry_samples;
+  const SourceMapper remapper(geo[R], source_vertex, remap_options);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
     const Mesh& m = *poses[k];
@@ -340,9 +345,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         // as the source, refined by shape, was tried too: the extremities matched from every one of six tips
         // (largest mismatch 0.19-0.41), the tail's and a hoof's best, so the matching alone cannot choose a source.
         if (pr.source_method != "descriptor") throw;
-        MapSourceOptions again = options.map_source;
-        again.farthest_samples = again.retry_samples;
-        const SourceMatch remapped = SourceMapper(geo[R], source_vertex, again).map(geo[k]);
+        const SourceMatch remapped = remapper.map(geo[k]);
         try {
           matched[k] = match_extremities(ref_ext, geo[k], remapped.vertex, options.harmonic,
                                          options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);

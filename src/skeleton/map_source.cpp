@@ -430,7 +430,7 @@ struct AxisEnd {
 
 struct AxisEnds {
   Tips tips;
-  std::vector<AxisEnd> ends;  // most persistent first
+  std::vector<AxisEnd> ends;
 };
 
 // choose_source's candidates among the tips of a centricity of `samples` farthest-point samples.
@@ -495,8 +495,8 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
   }
   if (!midline.empty()) unpaired = midline;
   // Unpaired tips near each other are one end of the body (a cow's nose and chin, one to two head radii apart; two
-  // tips of a remeshed lion's head): the second most persistent end is then the other end of the axis, not a
-  // second tip of the head, and a head with two tips is still one end when the retry below is decided. An end is
+  // tips of a remeshed lion's head): a second tip of the head is then no other end of the axis, and a head with two
+  // tips is still one end when the retry in choose_source is decided. An end is
   // its most persistent tip (its tip of lowest mean distance instead put the lion's source beside its nose on the
   // remeshed reference, not on the given one: triangulation invariance 0.0044 -> 0.0071 over seeds 1-10).
   // Hand-written union-find over a handful of tips.
@@ -515,9 +515,6 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
     ++end.tips;
     if (t.persistence[tip] > t.persistence[end.eldest]) end.eldest = tip;
   }
-  std::sort(r.ends.begin(), r.ends.end(), [&](const AxisEnd& a, const AxisEnd& b) {
-    return t.persistence[a.eldest] > t.persistence[b.eldest];
-  });
   return r;
 }
 
@@ -563,8 +560,8 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   // The ends of the body's axis, a head and a tail, are the two ends farthest apart (geodesic distance between
   // their most persistent tips, the mean of both directions). Low bumps on the axis (a cow's udder, persistence 0.22
   // against the head's 0.42; its rump) lie between them: measured on the cow, the udder 0.95 x sqrt(area) from the
-  // nose and 0.46 from the tail, which are 1.18 apart. So are the tips of a limb whose twin went undetected: on a coarse
-  // remeshing of the running Fox (the benchmark's seed 1 with --edge-jitter 0.3, 1.14 times the base edge length),
+  // nose and 0.46 from the tail, which are 1.18 apart. So are the tips of a limb whose twin went undetected: on a
+  // coarse remeshing of the running Fox (the benchmark's seed 1 with --edge-jitter 0.3, 1.14 times the base edge length),
   // two front paws near the symmetry plane were ends, and more persistent than the nose (0.35 and 0.29 against
   // 0.086); the two most persistent ends, the rule before, were its tail and a paw, and the paw became the source
   // (the mean source error 0.45 of the diagonal, 19 of 35 extremities on the wrong side). Its tail and nose are
