@@ -280,6 +280,13 @@ int main(int argc, char** argv) {
                       "On a branch with several joints, each moves at most this far (arc length / sqrt(area)) to "
                       "where the whole chain is best cut into straight stretches; 0: they stay")
       ->capture_default_str();
+  extract->add_option("--bone-exit-radii", x_opts.bone_exit_radii,
+                      "A bone whose limb's centres lie more than this many local radii from it in some pose gets a "
+                      "joint between; 0: off")
+      ->capture_default_str();
+  extract->add_option("--bone-exit-bend-range", x_opts.bone_exit_bend_range_degrees,
+                      "A bone-exit joint is added only where its bend varies by at least this over the poses, degrees")
+      ->capture_default_str();
   extract->add_option("--junction-reach", x_opts.junction_reach,
                       "A junction moves at most this many body radii from its Reeb node to where the axes meet")
       ->capture_default_str();

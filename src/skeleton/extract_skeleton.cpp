@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -25,6 +26,7 @@
 #include "hskel/skeleton/place_at_kinks.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/skeleton/skeleton_tree.h"
+#include "hskel/skeleton/worst_exiting_bone.h"
 
 namespace hskel {
 namespace {
@@ -51,6 +53,8 @@ const Isocurve& curve_of(const ReebGraph& g, int node) {
 // Indices of limb sections: kLimbSectionIndex - j for the section j steps from the tip, so that they increase
 // towards the tip like uniform levels and mirror twins share them.
 constexpr int kLimbSectionIndex = 1 << 20;
+// At most this many joints per branch are added where its bones leave the limb (ExtractOptions::bone_exit_radii).
+constexpr int kMaxBoneSplits = 4;
 
 double mean_H(const Isocurve& c) { return c.length > 0.0 ? c.integral_H / c.length : 0.0; }
 
@@ -151,12 +155,6 @@ Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector
   return A.ldlt().solve(b);
 }
 
-double bone_angle_degrees(const Eigen::Vector3d& parent, const Eigen::Vector3d& joint, const Eigen::Vector3d& child) {
-  const Eigen::Vector3d a = parent - joint, b = child - joint;
-  const double c = a.dot(b) / std::max(a.norm() * b.norm(), 1e-300);
-  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
-}
-
 }  // namespace
 
 bool ExtractOptions::is_valid(std::string* why) const {
@@ -196,6 +194,9 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
   if (!(joint_kink_reach >= 0.0) || !(joint_chain_reach >= 0.0))
     return fail("joint_kink_reach and joint_chain_reach must be >= 0");
+  if (!(bone_exit_radii >= 0.0 && std::isfinite(bone_exit_radii)) ||
+      !(bone_exit_bend_range_degrees >= 0.0 && bone_exit_bend_range_degrees <= 180.0))
+    return fail("bone_exit_radii must be finite and >= 0, bone_exit_bend_range_degrees in [0, 180]");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -719,6 +720,25 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           paths.push_back(std::move(path));
         }
       maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
+      // Bones that leave the limb in some pose get a joint between them, and the chain is placed again
+      // (worst_exiting_bone.h): a peak hidden by a higher one's flank on one triangulation.
+      if (options.bone_exit_radii > 0.0) {
+        std::vector<double> radius;  // of the first member's isocurves on the reference, at us
+        for (int u : us) radius.push_back(corr[members[0]][t_of[0].at(u)].curve[R]->length / (2.0 * M_PI));
+        for (int added = 0; added < kMaxBoneSplits; ++added) {
+          const std::optional<ExitingBone> exit = worst_exiting_bone(
+              maxima, radius, al, paths, N, options.bone_exit_radii, options.bone_exit_bend_range_degrees);
+          if (!exit) break;
+          reporter.debug("branch " + std::to_string(b) + ": the bone over uniform levels " +
+                         std::to_string(us[exit->from]) + "-" + std::to_string(us[exit->to]) + " leaves the limb by " +
+                         std::to_string(exit->deviation) + " radii; a joint at " + std::to_string(us[exit->split]) +
+                         " (" + std::to_string(exit->split_deviation) + " radii, bend range " +
+                         std::to_string(exit->bend_range) + " degrees)");
+          std::vector<int> seeds = maxima;
+          seeds.insert(std::upper_bound(seeds.begin(), seeds.end(), exit->split), exit->split);
+          maxima = place_at_kinks(seeds, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
+        }
+      }
     }
     for (int t : maxima) {
       for (int m : members) candidates[m].push_back(us[t]);

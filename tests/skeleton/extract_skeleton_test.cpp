@@ -733,6 +733,33 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   EXPECT_LT(apart, 0.0125);
 }
 
+TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
+  // The benchmark's seed-10 triangulations of the cat's 10 poses (edge lengths by pose below, times the base). The
+  // tail's score has two peaks, 0.50 and 0.76, 0.12 of sqrt(area) apart, on both triangulations; the smaller one is
+  // a joint as given, but remeshed the higher one's rising flank tops it within the suppression window (0.08), so
+  // the remeshed tail had 3 joints against 4 (23 and 22 joints, 0.0115 of the diagonal apart on the benchmark). In
+  // the pose that curls the tail, its centres lie 1.4 radii from the bone that skips the joint: the joint is added
+  // there (ExtractOptions::bone_exit_radii): 23 and 23, 0.0086 apart.
+  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(
+      data, "cat", {0.932953, 1.083434, 0.984440, 1.060120, 1.091906, 0.973179, 0.939839, 1.015699, 1.007362, 0.983045});
+  auto run = [&](double exit_radii) {
+    ExtractOptions o;
+    o.bone_exit_radii = exit_radii;
+    const BothRuns r = extract_both(s, o);
+    std::printf("cat (benchmark seed 10), bone_exit_radii %.2f: %zu / %zu joints as given / remeshed, %.4f of the "
+                "diagonal apart\n",
+                exit_radii, r.given.joints.size(), r.remeshed.joints.size(), r.apart);
+    return r;
+  };
+  const BothRuns with = run(ExtractOptions{}.bone_exit_radii);
+  EXPECT_EQ(with.given.joints.size(), with.remeshed.joints.size());
+  EXPECT_LT(with.apart, 0.0100);
+  const BothRuns without = run(0.0);
+  EXPECT_EQ(without.given.joints.size(), without.remeshed.joints.size() + 1) << "the test no longer shows the case";
+}
+
 TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {
   // The cheburashka's body below its ears' junction is an inner branch. Its first isocurve, 0.037 of sqrt(area)
   // past the junction, carried a branch-root joint, which the angle filter dropped as given (160.9 degrees) and
@@ -838,7 +865,8 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // three spread over the tail sit farther from two than three at the score's maxima. With branch-root joints on
   // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099; 22 and 22, 0.0070, before the
   // eighteenth session made D the mean change over the poses (the default now, ExtractOptions::curvature_change),
-  // which gives 22 and 23, 0.0070. The test runs both rules.
+  // which gives 22 and 23, 0.0070. With a joint where a bone leaves the limb (ExtractOptions::bone_exit_radii),
+  // the tail's joints agree: 23 and 23, 0.0056 (largest) and 0.0064 (mean). The test runs both rules.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
@@ -860,7 +888,7 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
   // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only, 0.0066
   // before the eighteenth session made D the mean curvature change over the poses, 0.0063 then, 0.0055 in the
-  // twentieth session (the same with and without its twin groups).
+  // twentieth session (the same with and without its twin groups), 0.0049 with bone-exit joints.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s =

@@ -7,7 +7,8 @@
 //      (leaf branches: limb sections, level sets of the distance from the limb's tip, limb_sections.h; the
 //      root and the tips at the centres of the source's and the extremities' caps)
 //   6. joints: local maxima of D(i) = max_k |∫H/∫dl (pose k) - ∫H/∫dl (reference)| along each branch, shared
-//      by symmetric branches; key nodes (source end, junctions, tips) are joints; angle filter
+//      by symmetric branches, placed at the branch's bends (place_at_kinks.h), one more where a bone leaves its
+//      limb (worst_exiting_bone.h); key nodes (source end, junctions, tips) are joints; angle filter
 //   7. refinement with equal bone lengths (fit_joints.h)                                  timings.optimise
 // Poses with different triangulations are never assumed to correspond vertex by vertex, except through the
 // identical-connectivity fast path, which is checked: such a pose takes the reference's source and extremities
@@ -154,6 +155,21 @@ struct ExtractOptions {
   // unchanged). 0.04 (with 0.04 for single joints too): lion 0.0106; 0.08: lion 0.0090 but horse-16 0.0048.
   // 0: a chain's joints stay at their maxima.
   double joint_chain_reach = 0.06;
+  // Where, after that placement, a bone leaves its limb in some pose, the chain gets one more joint and is placed
+  // again (worst_exiting_bone.h): a stretch between two joints (or a branch end) whose centres lie more than
+  // bone_exit_radii local radii from the segment between its ends, in a pose, is split where the larger deviation of
+  // its halves is least, if the bend there varies by at least bone_exit_bend_range_degrees over the poses (a horn
+  // curves but moves with the head: 6 degrees on the cow's); up to 4 times per branch. It recovers a score peak
+  // that a higher peak's flank hides on one triangulation and not on another. Measured on the benchmark's seeds
+  // 1-15 (docs/benchmarks.md): runs over 1% of the diagonal 7 -> 5 of 150, the cat 0.0092 -> 0.0086 (seeds 7, 10
+  // and 12 0.0111 / 0.0115 / 0.0113 -> 0.0080 / 0.0086 / 0.0083, its tail's fourth joint), the mean of the ten real
+  // sets 0.0061 both (the lion 0.0044 -> 0.0046, the Fox 0.0082 -> 0.0085, horse-16 0.0035 -> 0.0037); CD-J2J to
+  // the truth within 0.0008. Seeds 1-10 at 1.0 radii: mean 0.0064, 8 of 100 over; at 1.3: 1 over, but horse-16
+  // 0.0045 (its tail's root leaves at 1.24-1.44 radii). A bend range of 10 degrees splits the cow's hind legs on
+  // remeshings only (15-16 degrees; 3 over); 20 leaves the lion's tail split as given only (18.5 / 22.4 degrees on
+  // seed 3). 0: off.
+  double bone_exit_radii = 1.15;
+  double bone_exit_bend_range_degrees = 17.0;
   // Every leaf branch (a limb) leaving a junction gets a joint at its first corresponding isocurve (a hip, a
   // shoulder); the angle filter drops it where the limb goes straight on. An inner branch (a spine, a neck) gets
   // none: its first isocurve lies just past its junction, which is a joint already, and a joint there made the
