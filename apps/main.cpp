@@ -284,6 +284,9 @@ int main(int argc, char** argv) {
                       "A bone whose limb's centres lie more than this many local radii from it in some pose gets a "
                       "joint between; 0: off")
       ->capture_default_str();
+  extract->add_option("--bone-exit-split", x_opts.bone_exit_split_radii,
+                      "A bone-exit joint is added only where it brings both new bones within this many radii")
+      ->capture_default_str();
   extract->add_option("--bone-exit-bend-range", x_opts.bone_exit_bend_range_degrees,
                       "A bone-exit joint is added only where its bend varies by at least this over the poses, degrees")
       ->capture_default_str();

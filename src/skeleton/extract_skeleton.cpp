@@ -194,9 +194,10 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
   if (!(joint_kink_reach >= 0.0) || !(joint_chain_reach >= 0.0))
     return fail("joint_kink_reach and joint_chain_reach must be >= 0");
-  if (!(bone_exit_radii >= 0.0 && std::isfinite(bone_exit_radii)) ||
+  if (!(bone_exit_radii >= 0.0 && std::isfinite(bone_exit_radii)) || !(bone_exit_split_radii >= 0.0) ||
       !(bone_exit_bend_range_degrees >= 0.0 && bone_exit_bend_range_degrees <= 180.0))
-    return fail("bone_exit_radii must be finite and >= 0, bone_exit_bend_range_degrees in [0, 180]");
+    return fail("bone_exit_radii must be finite and >= 0, bone_exit_split_radii >= 0, bone_exit_bend_range_degrees "
+                "in [0, 180]");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -727,7 +728,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         for (int u : us) radius.push_back(corr[members[0]][t_of[0].at(u)].curve[R]->length / (2.0 * M_PI));
         for (int added = 0; added < kMaxBoneSplits; ++added) {
           const std::optional<ExitingBone> exit = worst_exiting_bone(
-              maxima, radius, al, paths, N, options.bone_exit_radii, options.bone_exit_bend_range_degrees);
+              maxima, radius, al, paths, N, options.bone_exit_radii, options.bone_exit_bend_range_degrees,
+              options.bone_exit_split_radii);
           if (!exit) break;
           reporter.debug("branch " + std::to_string(b) + ": the bone over uniform levels " +
                          std::to_string(us[exit->from]) + "-" + std::to_string(us[exit->to]) + " leaves the limb by " +

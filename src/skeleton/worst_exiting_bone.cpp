@@ -17,7 +17,8 @@ double bone_angle_degrees(const Eigen::Vector3d& parent, const Eigen::Vector3d& 
 std::optional<ExitingBone> worst_exiting_bone(const std::vector<int>& joints, const std::vector<double>& radius,
                                               const std::vector<bool>& allowed,
                                               const std::vector<std::vector<Eigen::Vector3d>>& paths, int poses,
-                                              double exit_radii, double min_bend_range_degrees) {
+                                              double exit_radii, double min_bend_range_degrees,
+                                              double max_split_radii) {
   const int S = static_cast<int>(radius.size());
   if (static_cast<int>(allowed.size()) != S) throw InvalidInput("worst_exiting_bone: radius and allowed differ in size");
   if (poses < 1 || paths.size() % static_cast<size_t>(poses) != 0)
@@ -70,7 +71,7 @@ std::optional<ExitingBone> worst_exiting_bone(const std::vector<int>& joints, co
       const double m = std::max(deviation(x.from, t), deviation(t, x.to));
       if (m < x.split_deviation) x.split_deviation = m, x.split = t;
     }
-    if (x.split < 0) continue;
+    if (x.split < 0 || !(x.split_deviation <= max_split_radii)) continue;
     for (size_t b = 0; b < paths.size(); b += static_cast<size_t>(poses)) {
       double lo = 180.0, hi = 0.0;
       for (int k = 0; k < poses; ++k) {

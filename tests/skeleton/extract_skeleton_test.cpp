@@ -866,7 +866,7 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099; 22 and 22, 0.0070, before the
   // eighteenth session made D the mean change over the poses (the default now, ExtractOptions::curvature_change),
   // which gives 22 and 23, 0.0070. With a joint where a bone leaves the limb (ExtractOptions::bone_exit_radii),
-  // the tail's joints agree: 23 and 23, 0.0056 (largest) and 0.0064 (mean). The test runs both rules.
+  // the tail's joints agree: 23 and 23, 0.0059 (largest) and 0.0064 (mean). The test runs both rules.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
@@ -888,7 +888,9 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
   // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only, 0.0066
   // before the eighteenth session made D the mean curvature change over the poses, 0.0063 then, 0.0055 in the
-  // twentieth session (the same with and without its twin groups), 0.0049 with bone-exit joints.
+  // twentieth session (the same with and without its twin groups). With a joint where a bone leaves the limb
+  // (ExtractOptions::bone_exit_radii) 0.0069, 23 and 22 joints: as given, the tail's far stretch leaves by 1.40
+  // radii in a pose and gets a joint; remeshed it stays under the threshold.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s =

@@ -49,6 +49,36 @@ TEST(WorstExitingBone, ACurledPoseSplitsItsBoneAtTheMiddle) {
   EXPECT_FALSE(worst_exiting_bone({}, radius, all, paths, 2, 6.0, 20.0).has_value());
 }
 
+// 41 centres on two straight halves of length 0.5 meeting at position 20 at `degrees` off straight.
+std::vector<Eigen::Vector3d> kinked_path(double degrees) {
+  std::vector<Eigen::Vector3d> p;
+  const double h = degrees * M_PI / 360.0;  // each half turns by half the angle
+  for (int q = 0; q < kPositions; ++q) {
+    const double u = 0.5 * std::abs(q - 20) / 20.0;
+    p.emplace_back(q < 20 ? -u * std::cos(h) : u * std::cos(h), -u * std::sin(h), 0.0);
+  }
+  return p;
+}
+
+TEST(WorstExitingBone, OnlyAKinkThatOneJointStraightensIsSplit) {
+  const std::vector<double> radius(kPositions, 0.05);
+  const std::vector<bool> all(kPositions, true);
+  // Bent by 60 degrees at the middle in one pose: the kink is 0.5 sin 30 = 0.25 off the chord, 5 radii; split
+  // there, both halves are straight.
+  const std::vector<std::vector<Eigen::Vector3d>> kink{kinked_path(0.0), kinked_path(60.0)};
+  const std::optional<ExitingBone> e = worst_exiting_bone({}, radius, all, kink, 2, 1.0, 20.0, 0.5);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->split, 20);
+  EXPECT_NEAR(e->deviation, 5.0, 1e-9);
+  EXPECT_NEAR(e->split_deviation, 0.0, 1e-9);
+  EXPECT_NEAR(e->bend_range, 60.0, 1e-9);
+  // Curled evenly by 120 degrees: each half still leaves the chord by R (1 - cos 30) = 0.0774, 1.55 radii; one
+  // joint does not straighten it, so none is added when the halves must come within half a radius.
+  const std::vector<std::vector<Eigen::Vector3d>> curl{arc_path(0.0), arc_path(120.0)};
+  EXPECT_TRUE(worst_exiting_bone({}, radius, all, curl, 2, 1.0, 20.0, 2.0).has_value());
+  EXPECT_FALSE(worst_exiting_bone({}, radius, all, curl, 2, 1.0, 20.0, 0.5).has_value());
+}
+
 TEST(WorstExitingBone, ARigidCurveOrAStraightLimbIsNotSplit) {
   const std::vector<double> radius(kPositions, 0.05);
   const std::vector<bool> all(kPositions, true);

@@ -158,18 +158,20 @@ struct ExtractOptions {
   // Where, after that placement, a bone leaves its limb in some pose, the chain gets one more joint and is placed
   // again (worst_exiting_bone.h): a stretch between two joints (or a branch end) whose centres lie more than
   // bone_exit_radii local radii from the segment between its ends, in a pose, is split where the larger deviation of
-  // its halves is least, if the bend there varies by at least bone_exit_bend_range_degrees over the poses (a horn
-  // curves but moves with the head: 6 degrees on the cow's); up to 4 times per branch. It recovers a score peak
-  // that a higher peak's flank hides on one triangulation and not on another. Measured on the benchmark's seeds
-  // 1-15 (docs/benchmarks.md): runs over 1% of the diagonal 7 -> 5 of 150, the cat 0.0092 -> 0.0086 (seeds 7, 10
-  // and 12 0.0111 / 0.0115 / 0.0113 -> 0.0080 / 0.0086 / 0.0083, its tail's fourth joint), the mean of the ten real
-  // sets 0.0061 both (the lion 0.0044 -> 0.0046, the Fox 0.0082 -> 0.0085, horse-16 0.0035 -> 0.0037); CD-J2J to
-  // the truth within 0.0008. Seeds 1-10 at 1.0 radii: mean 0.0064, 8 of 100 over; at 1.3: 1 over, but horse-16
-  // 0.0045 (its tail's root leaves at 1.24-1.44 radii). A bend range of 10 degrees splits the cow's hind legs on
-  // remeshings only (15-16 degrees; 3 over); 20 leaves the lion's tail split as given only (18.5 / 22.4 degrees on
-  // seed 3). 0: off.
+  // its halves is least, if that brings both within bone_exit_split_radii (a kink, which one joint straightens;
+  // along a tail that curls evenly no single place does, and where a split would go changes with the
+  // triangulation) and the bend there varies by at least bone_exit_bend_range_degrees over the poses (a horn curves
+  // but moves with the head: 6 degrees on the cow's); up to 4 times per branch. It recovers a score peak that a
+  // higher peak's flank hides on one triangulation and not on another. Measured on the benchmark's seeds 1-15
+  // (docs/benchmarks.md): runs over 1% of the diagonal 7 -> 4 of 150, the cat 0.0092 -> 0.0086 (seeds 7, 10 and
+  // 12 0.0111 / 0.0115 / 0.0113 -> under 0.0090, its tail's fourth joint), the mean of the ten real sets 0.0061 both
+  // (the lion 0.0044 -> 0.0048, horse-16 0.0036 -> 0.0037, the Fox 0.0082 -> 0.0083); CD-J2J to the truth the same
+  // but the Fox remeshed (0.0398 -> 0.0395). At --edge-jitter 0.3 (seeds 1-4): mean 0.0068 -> 0.0069, runs over 1%
+  // 7 -> 8 (the cat's seed 4: its tail's base leaves at 1.17 radii remeshed, under 1.15 as given). Without the
+  // split bound, a bend range of 17 degrees: 5 of 150 over, and at jitter 0.3 the mean 0.0071. 0: off.
   double bone_exit_radii = 1.15;
-  double bone_exit_bend_range_degrees = 17.0;
+  double bone_exit_split_radii = 0.5;
+  double bone_exit_bend_range_degrees = 10.0;
   // Every leaf branch (a limb) leaving a junction gets a joint at its first corresponding isocurve (a hip, a
   // shoulder); the angle filter drops it where the limb goes straight on. An inner branch (a spine, a neck) gets
   // none: its first isocurve lies just past its junction, which is a joint already, and a joint there made the

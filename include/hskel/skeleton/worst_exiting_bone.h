@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -33,13 +34,15 @@ struct ExitingBone {
 // path's centre from the segment between the path's points at the stretch's ends, over the radius there (at least
 // half the median radius over the `allowed` positions: a tip's last sections shrink to a point), taken over the
 // allowed positions only. A stretch qualifies when that deviation exceeds `exit_radii` and its split (the
-// allowed position at least 3 from either end that minimises the larger deviation of the two halves) bends: the
-// angle there between the two halves' chords varies over one branch's poses by at least
-// `min_bend_range_degrees` (a horn curves but moves rigidly with the head). Returns the qualifying stretch of
-// largest deviation, or nothing. Throws InvalidInput when the sizes do not match.
+// allowed position at least 3 from either end that minimises the larger deviation of the two halves) brings both
+// halves within `max_split_radii` (a kink that one joint straightens, not an even curl) and bends: the angle there
+// between the two halves' chords varies over one branch's poses by at least `min_bend_range_degrees` (a horn
+// curves but moves rigidly with the head). Returns the qualifying stretch of largest deviation, or nothing. Throws
+// InvalidInput when the sizes do not match.
 std::optional<ExitingBone> worst_exiting_bone(const std::vector<int>& joints, const std::vector<double>& radius,
                                               const std::vector<bool>& allowed,
                                               const std::vector<std::vector<Eigen::Vector3d>>& paths, int poses,
-                                              double exit_radii, double min_bend_range_degrees);
+                                              double exit_radii, double min_bend_range_degrees,
+                                              double max_split_radii = std::numeric_limits<double>::infinity());
 
 }  // namespace hskel
