@@ -20,7 +20,8 @@ std::optional<ExitingBone> worst_exiting_bone(const std::vector<int>& joints, co
                                               double exit_radii, double min_bend_range_degrees,
                                               double max_split_radii) {
   const int S = static_cast<int>(radius.size());
-  if (static_cast<int>(allowed.size()) != S) throw InvalidInput("worst_exiting_bone: radius and allowed differ in size");
+  if (static_cast<int>(allowed.size()) != S)
+    throw InvalidInput("worst_exiting_bone: radius and allowed differ in size");
   if (poses < 1 || paths.size() % static_cast<size_t>(poses) != 0)
     throw InvalidInput("worst_exiting_bone: " + std::to_string(paths.size()) + " paths are not whole branches of " +
                        std::to_string(poses) + " poses");

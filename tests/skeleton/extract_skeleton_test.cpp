@@ -742,8 +742,9 @@ TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
   // there (ExtractOptions::bone_exit_radii): 23 and 23, 0.0086 apart.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(
-      data, "cat", {0.932953, 1.083434, 0.984440, 1.060120, 1.091906, 0.973179, 0.939839, 1.015699, 1.007362, 0.983045});
+  const GivenAndRemeshed s = given_and_remeshed(data, "cat",
+                                                {0.932953, 1.083434, 0.984440, 1.060120, 1.091906, 0.973179,
+                                                 0.939839, 1.015699, 1.007362, 0.983045});
   auto run = [&](double exit_radii) {
     ExtractOptions o;
     o.bone_exit_radii = exit_radii;

@@ -4,9 +4,9 @@
 // Why: a branch's joints are the peaks of its score, and a peak on the rising flank of a higher one is suppressed
 // by it (ExtractOptions::suppression). Whether the flank rises above the smaller peak within the window hinges on a
 // few hundredths of the score, so one triangulation keeps the peak and another loses it (measured: a cat's tail, 4
-// joints as given and 3 remeshed on the benchmark's seeds 7, 10 and 12; the score's two peaks 0.50 / 0.76 on both). The
-// geometry decides it instead: in the pose that curls the tail, the centres of its isocurves lie 1.4 local radii
-// from the bone that skips the lost joint, outside the tail, and 0.33 radii from the two bones with it.
+// joints as given and 3 remeshed on the benchmark's seeds 7, 10 and 12; the score's two peaks 0.50 / 0.76 on
+// both). The geometry decides it instead: in the pose that curls the tail, the centres of its isocurves lie 1.4
+// local radii from the bone that skips the lost joint, outside the tail, and 0.33 radii from the two bones with it.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,11 +20,11 @@ namespace hskel {
 double bone_angle_degrees(const Eigen::Vector3d& parent, const Eigen::Vector3d& joint, const Eigen::Vector3d& child);
 
 struct ExitingBone {
-  int from = -1, to = -1;       // the stretch between two joints (or a branch end), positions along the branch
-  int split = -1;               // where the new joint goes
-  double deviation = 0.0;       // largest distance of the stretch's centres from its bone, in local radii
-  double split_deviation = 0.0; // the same, the larger of the two halves after the split
-  double bend_range = 0.0;      // range over the poses of the bend angle at the split, degrees
+  int from = -1, to = -1;        // the stretch between two joints (or a branch end), positions along the branch
+  int split = -1;                // where the new joint goes
+  double deviation = 0.0;        // largest distance of the stretch's centres from its bone, in local radii
+  double split_deviation = 0.0;  // the same, the larger of the two halves after the split
+  double bend_range = 0.0;       // range over the poses of the bend angle at the split, degrees
 };
 
 // The stretch of the chain whose bone leaves the limb furthest. `joints` are increasing positions along the branch;
