@@ -13,6 +13,7 @@
 #include "hskel/core/peak_memory.h"
 #include "hskel/eval/count_wrong_sides.h"
 #include "hskel/io/write_mesh.h"
+#include "hskel/io/write_skeleton.h"
 #include "hskel/mesh/closest_point.h"
 #include "hskel/skeleton/pose_geometry.h"
 
@@ -142,12 +143,15 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
       } catch (const Error& e) {
         row.remeshed.error = std::string("remeshing failed: ") + e.what();
       }
+      std::vector<std::string> remeshed_files;
       if (row.remeshed.error.empty()) {
         if (!options.remeshed_dir.empty()) {
           std::filesystem::create_directories(options.remeshed_dir);
-          for (size_t k = 0; k < poses.size(); ++k)
-            write_mesh((std::filesystem::path(options.remeshed_dir) / (d.name + "_" + std::to_string(k) + ".obj")).string(),
-                       poses[k]);
+          for (size_t k = 0; k < poses.size(); ++k) {
+            const auto file = std::filesystem::path(options.remeshed_dir) / (d.name + "_" + std::to_string(k) + ".obj");
+            write_mesh(file.string(), poses[k]);
+            remeshed_files.push_back(file.string());
+          }
         }
         int source = -1;
         if (d.source_vertex >= 0)
@@ -176,6 +180,14 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         }
         row.source_error_mean = error_sum / static_cast<double>(d.poses.size());
         row.source_error_max = worst;
+        if (!options.remeshed_dir.empty()) {
+          // Both skeletons beside the remeshed poses, so that the invariance can be inspected joint by joint.
+          const std::filesystem::path dir(options.remeshed_dir);
+          std::vector<std::string> given_files = d.files;
+          given_files.resize(d.poses.size());
+          write_skeleton_json((dir / (d.name + "_given.json")).string(), given, given_files, options.extract);
+          write_skeleton_json((dir / (d.name + "_remeshed.json")).string(), remeshed, remeshed_files, options.extract);
+        }
       }
       bool shared = row.remeshed.ran;
       for (size_t k = 0; k < d.poses.size() && shared; ++k) shared = same_connectivity(d.poses[k], ref);

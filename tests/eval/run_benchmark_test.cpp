@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "hskel/core/error.h"
@@ -201,6 +203,28 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   ASSERT_TRUE(a[0].remeshed.ran);
   EXPECT_NEAR(a[0].invariance_cd_j2j, 0.0, 1e-9);
   EXPECT_EQ(a[0].remeshed.joints, a[0].given.joints);
+
+  // remeshed_dir: the remeshed poses and both runs' skeletons, in the skeleton.json schema.
+  const test::TempDir dir("hskel_bench_keep");
+  o.remeshed_dir = (std::filesystem::path(dir.path) / "kept").string();
+  run_benchmark({d}, hooks, o);
+  for (const char* run : {"given", "remeshed"}) {
+    std::ifstream in(std::filesystem::path(o.remeshed_dir) / ("synthetic_" + std::string(run) + ".json"));
+    ASSERT_TRUE(in) << run;
+    const auto j = nlohmann::json::parse(in);
+    ASSERT_EQ(j.at("joints").size(), x.joints.size()) << run;
+    ASSERT_EQ(j.at("poses").size(), d.poses.size()) << run;
+    for (size_t i = 0; i < x.joints.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(j["joints"][i]["positions"][1][c].get<double>(), x.positions[1](i, c), 1e-9) << run;
+  }
+  std::ifstream remeshed(std::filesystem::path(o.remeshed_dir) / "synthetic_remeshed.json");
+  const auto jr = nlohmann::json::parse(remeshed);
+  for (size_t k = 0; k < d.poses.size(); ++k) {
+    const std::string file = jr["poses"][k].get<std::string>();
+    EXPECT_EQ(std::filesystem::path(file).filename(), "synthetic_" + std::to_string(k) + ".obj");
+    EXPECT_TRUE(std::filesystem::exists(file)) << file;
+  }
 }
 
 TEST(RunBenchmark, FailuresAreReportedPerSetOrThrown) {

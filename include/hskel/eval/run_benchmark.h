@@ -52,7 +52,9 @@ struct BenchmarkOptions {
   double edge_jitter = 0.1;    // each pose's edge length is the target x (1 + edge_jitter x u), u in [-1, 1]
   double tolerance = 0.05;     // precision / recall matching tolerance, fraction of the diagonal
   ExtractOptions extract;      // passed to every extraction
-  std::string remeshed_dir;    // when set, every remeshed pose is written there as <set>_<pose>.obj
+  // When set, every remeshed pose is written there as <set>_<pose>.obj, and where both runs of a set succeed,
+  // their skeletons as <set>_given.json and <set>_remeshed.json (the skeleton.json schema).
+  std::string remeshed_dir;
   bool is_valid(std::string* why) const;
 };
 
@@ -103,7 +105,7 @@ struct BenchmarkRow {
 // Runs the protocol on every data set, in order. A set whose extraction throws keeps its row with the error
 // message (the run goes on with the next set). Progress: stage "benchmark", one step per set. Throws
 // InvalidInput for invalid options or a data set with fewer than two poses or a truth of the wrong size, IoError
-// when remeshed_dir is set and a pose cannot be written there.
+// when remeshed_dir is set and a pose or a skeleton cannot be written there.
 std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& datasets, const BenchmarkHooks& hooks,
                                         const BenchmarkOptions& options = {},
                                         const Reporter& reporter = silent_reporter());
