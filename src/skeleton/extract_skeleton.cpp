@@ -233,6 +233,21 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // 1. Source on every pose (chosen on the reference first when not given).
   t0 = Clock::now();
+  if (!options.pose_sources.empty() && static_cast<int>(options.pose_sources.size()) != N)
+    throw InvalidInput("pose_sources needs one entry per pose (" + std::to_string(N) + "), got " +
+                       std::to_string(options.pose_sources.size()));
+  for (int k = 0; k < static_cast<int>(options.pose_sources.size()); ++k) {
+    const int v = options.pose_sources[k];
+    if (v < -1 || v >= poses[k]->num_vertices())
+      throw InvalidInput(pose_name(k) + ": explicit source vertex " + std::to_string(v) + " is out of range");
+  }
+  // The reference's entry of pose_sources is its source when none is given otherwise.
+  if (!options.pose_sources.empty() && options.pose_sources[R] >= 0) {
+    if (source_vertex >= 0 && source_vertex != options.pose_sources[R])
+      throw InvalidInput("the reference pose's source is given twice: vertex " + std::to_string(source_vertex) +
+                         " and, in pose_sources, vertex " + std::to_string(options.pose_sources[R]));
+    source_vertex = options.pose_sources[R];
+  }
   if (source_vertex < 0) {
     const AutoSource a = choose_source(geo[R], options.map_source);
     source_vertex = a.vertex;
@@ -242,14 +257,6 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
     reporter.warn("the source vertex is not on the reference's largest component");
 
-  if (!options.pose_sources.empty() && static_cast<int>(options.pose_sources.size()) != N)
-    throw InvalidInput("pose_sources needs one entry per pose (" + std::to_string(N) + "), got " +
-                       std::to_string(options.pose_sources.size()));
-  for (int k = 0; k < static_cast<int>(options.pose_sources.size()); ++k) {
-    const int v = options.pose_sources[k];
-    if (v < -1 || v >= poses[k]->num_vertices())
-      throw InvalidInput(pose_name(k) + ": explicit source vertex " + std::to_string(v) + " is out of range");
-  }
   const SourceMapper mapper(geo[R], source_vertex, options.map_source);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];

@@ -302,6 +302,33 @@ TEST(ExtractSkeleton, PosesOfDifferentCharactersAreRejectedNamingThePose) {
   }
 }
 
+// The reference's entry of pose_sources is its source: the same skeleton as with the source passed directly, no
+// automatic choice; passing another source as well is an error.
+TEST(ExtractSkeleton, ReferenceEntryOfPoseSourcesIsItsSource) {
+  const ExtractionRun& run = default_run();
+  std::vector<const Mesh*> poses;
+  for (const auto& p : run.fig.poses) poses.push_back(&p.mesh);
+  const int source = run.fig.poses[0].source_vertex;
+  ExtractOptions o;
+  o.pose_sources.assign(poses.size(), -1);
+  o.pose_sources[0] = source;
+  const ExtractResult r = extract_skeleton(poses, -1, o);
+  EXPECT_EQ(r.poses[0].source_vertex, source);
+  EXPECT_TRUE(r.source_choice.empty()) << r.source_choice;
+  ASSERT_EQ(r.joints.size(), run.result.joints.size());
+  for (size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_EQ(r.poses[k].source_vertex, run.result.poses[k].source_vertex) << k;
+    EXPECT_LT((r.positions[k] - run.result.positions[k]).cwiseAbs().maxCoeff(), 1e-9) << k;
+  }
+  const int other = source == 0 ? 1 : 0;
+  try {
+    extract_skeleton(poses, other, o);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("given twice"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   const ExtractionRun& run = default_run();
   const std::vector<const Mesh*> one{&run.fig.poses[0].mesh};

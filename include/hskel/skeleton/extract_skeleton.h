@@ -30,7 +30,8 @@ namespace hskel {
 
 struct ExtractOptions {
   int reference = 0;                      // index of the reference pose
-  // Optional explicit source vertex per pose (empty, or one entry per pose; -1 = map it from the reference).
+  // Optional explicit source vertex per pose (empty, or one entry per pose; -1 = map it from the reference). The
+  // reference's entry, when >= 0, is its source (an error when another source vertex is passed as well).
   std::vector<int> pose_sources;
   HarmonicFieldOptions harmonic;          // boundary constraints (on the reference)
   MapSourceOptions map_source;
