@@ -117,7 +117,8 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
               r.joints.size(), static_cast<long>(truth_joints(run.fig, 0).rows()), required.size(), cd, found,
               needed, err, worst);
   // Issue 3 asks for every true joint and a mean error under 2% of the diagonal. Measured: all 80 (16 per pose)
-  // within 5%, mean error 0.0073, worst 0.027, CD-J2J 0.0085. (Before junctions were held within junction_reach
+  // within 5%, mean error 0.0062, worst 0.026, CD-J2J 0.0062 (0.0073, 0.027 and 0.0085 with FitJointsOptions::lambda
+  // 1). (Before junctions were held within junction_reach
   // of their Reeb node and lambda was raised to 1: 78 of 80, the chest junction 0.051 off in the two poses whose
   // spine bends most.)
   EXPECT_EQ(found, needed);
@@ -743,7 +744,8 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // margins' edges are tapered now (ExtractOptions::end_margin_taper). Measured on these remeshings: 23 joints as
   // given and 22 remeshed, 0.0144 of the diagonal apart, with the hard edge (taper 0); 22 and 22, 0.0108, with the
   // taper; 0.0102 with the fit held to per-curve levels; 0.0105 with D leaving out one pose's change; 0.0085
-  // after the thirteenth session's changes (articulation_tip_window, branch-root joints on leaf branches only).
+  // after the thirteenth session's changes (articulation_tip_window, branch-root joints on leaf branches only);
+  // 0.0079 with FitJointsOptions::lambda 10.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cat");
@@ -766,7 +768,7 @@ TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
   // a joint as given, but remeshed the higher one's rising flank tops it within the suppression window (0.08), so
   // the remeshed tail had 3 joints against 4 (23 and 22 joints, 0.0115 of the diagonal apart on the benchmark). In
   // the pose that curls the tail, its centres lie 1.4 radii from the bone that skips the joint: the joint is added
-  // there (ExtractOptions::bone_exit_radii): 23 and 23, 0.0086 apart.
+  // there (ExtractOptions::bone_exit_radii): 23 and 23, 0.0080 apart (0.0086 with FitJointsOptions::lambda 1).
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cat",
@@ -872,7 +874,7 @@ TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
 TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   // The cow's udder is a small bump whose Poisson maximum has a relative persistence of 0.0094-0.0100 on the
   // reference pose (as given and on two remeshings). The old default threshold, 0.01, sat on it: 10 extremities as
-  // given and 9 on these remeshings, and the joints of the two runs were 0.0178 of the diagonal apart (0.0068 now).
+  // given and 9 on these remeshings, and the joints of the two runs were 0.0178 of the diagonal apart (0.0060 now).
   // HarmonicFieldOptions::min_persistence is 0.0075 now, between the udder and the cheburashka's bumps (<= 0.0061).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
@@ -894,7 +896,8 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // leaf branches only (ExtractOptions::branch_root_joints): 22 and 24, 0.0099; 22 and 22, 0.0070, before the
   // eighteenth session made D the mean change over the poses (the default now, ExtractOptions::curvature_change),
   // which gives 22 and 23, 0.0070. With a joint where a bone leaves the limb (ExtractOptions::bone_exit_radii),
-  // the tail's joints agree: 23 and 23, 0.0059 (largest) and 0.0064 (mean). The test runs both rules.
+  // the tail's joints agree: 23 and 23, 0.0059 (largest) and 0.0064 (mean); 0.0060 and 0.0065 with
+  // FitJointsOptions::lambda 10. The test runs both rules.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
@@ -918,7 +921,7 @@ TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing)
   // before the eighteenth session made D the mean curvature change over the poses, 0.0063 then, 0.0055 in the
   // twentieth session (the same with and without its twin groups). With a joint where a bone leaves the limb
   // (ExtractOptions::bone_exit_radii) 0.0069, 23 and 22 joints: as given, the tail's far stretch leaves by 1.40
-  // radii in a pose and gets a joint; remeshed it stays under the threshold.
+  // radii in a pose and gets a joint; remeshed it stays under the threshold. 0.0071 with FitJointsOptions::lambda 10.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s =
@@ -936,7 +939,7 @@ TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshin
   // shared one arm's: one arm then hung off another branch of the Reeb graph, and the shoulder joint and the
   // chest's junction were 0.087 and 0.061 of the diagonal apart. Measured: 18 / 18 joints, 0.0157 of the diagonal
   // apart with groups by distance; with mirror twins (group_mirror_twins.h) the same three pairs on both
-  // triangulations (ears, arms, feet), 18 / 18 joints, 0.0085 apart.
+  // triangulations (ears, arms, feet), 18 / 18 joints, 0.0085 apart (0.0080 with FitJointsOptions::lambda 10).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s =
@@ -1000,9 +1003,9 @@ TEST(ExtractSkeleton, SourceIsMappedAgainWhenTheExtremitiesDoNotMatchFromIt) {
 TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithTheMeanCurvatureChange) {
   // The benchmark's synthetic figure and its seed-1 remeshing (run_benchmark itself, CGAL's remeshing). D as the
   // largest curvature change over the poses (but for one, the paper's rule) picks up each remeshed pose's own noise:
-  // measured, 16 / 15 joints as given / remeshed (one joint fewer), 0.0038 of the diagonal apart. As the mean
-  // change over the poses (ExtractOptions::curvature_change): 16 / 16, 0.0012 apart; CD-J2J to the truth 0.0096 /
-  // 0.0094 (0.0096 / 0.0093 with the largest).
+  // measured, 16 / 15 joints as given / remeshed (one joint fewer), 0.0036 of the diagonal apart. As the mean
+  // change over the poses (ExtractOptions::curvature_change): 16 / 16, 0.0010 apart; CD-J2J to the truth 0.0094 /
+  // 0.0094 (0.0094 / 0.0093 with the largest). With FitJointsOptions::lambda 1: 0.0038, 0.0012, 0.0096 / 0.0094.
   const BenchmarkDataset d = synthetic_dataset();
   BenchmarkHooks hooks;
   hooks.remesh = [](const Mesh& m, double edge) {
@@ -1037,7 +1040,8 @@ TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
   // height, against the arm joint's, depends on the triangulation. Measured in the median radius
   // (ExtractOptions::pointed_tip_ratio) it covers 1.5 of them. On the benchmark's seed-3 and seed-5 triangulations
   // (edge lengths by pose below, times the base), the joints as given and remeshed were 0.0113 and 0.0111 of the
-  // diagonal apart with local radii, 0.0097 and 0.0097 with the median radius at the hands.
+  // diagonal apart with local radii, 0.0097 and 0.0097 with the median radius at the hands (0.0079 / 0.0084 and
+  // 0.0062 / 0.0064 with the twenty-fourth session's code).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];

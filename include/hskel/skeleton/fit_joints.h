@@ -36,8 +36,14 @@ struct FitJointsOptions {
   // (both in squared lengths). The data term barely resists a chain drifting sideways in every pose alike (a
   // horse's neck drifted 0.09 off the midplane at 0.1); measured with junction_reach: 0.1 -> 1 lowers the
   // triangulation invariance of the shared sets by 0.1-0.7% of the diagonal and the synthetic figure's mean
-  // joint error 0.0085 -> 0.0073.
-  double lambda = 1.0;
+  // joint error 0.0085 -> 0.0073. The data term also carries each triangulation's noise: the joints before this
+  // stage were nearer their remeshings' than after it (the benchmark's seed 1, CD-J2J between the poses as given and
+  // remeshed: the cat 0.0077 before, 0.0089 after; the cheburashka's seed 15 0.0102 / 0.0108). Measured, 1 -> 10
+  // over the benchmark's seeds 1-15: the mean invariance of the ten shared sets 0.00608 -> 0.00601 (the cat 0.0086 ->
+  // 0.0083, the cheburashka 0.0078 -> 0.0074, no set worse by more than 0.0001), CD-J2J to the truth within 0.0001 on
+  // every scored set; at --edge-jitter 0.3 (seeds 1-4) 0.0069 -> 0.0068, 8 -> 7 of 40 runs over 1%. 100 gives the
+  // same means (0.00602) with one more run over 1%.
+  double lambda = 10.0;
   int max_iterations = 100;
   // Stop when an iteration lowers the cost by less than this fraction (Ceres function_tolerance).
   double function_tolerance = 1e-4;
