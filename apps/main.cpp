@@ -358,7 +358,9 @@ int main(int argc, char** argv) {
   bench->add_option("--edge-jitter", b_opts.edge_jitter, "Relative spread of the per-pose edge lengths")
       ->capture_default_str();
   bench->add_option("--tolerance", b_opts.tolerance, "Matching tolerance / bbox diagonal")->capture_default_str();
-  bench->add_option("--keep-remeshed", b_opts.remeshed_dir, "Also write every remeshed pose, and each set's two skeletons (<set>_given.json, <set>_remeshed.json), to this directory");
+  bench->add_option("--keep-remeshed", b_opts.remeshed_dir,
+                    "Also write every remeshed pose, and each set's two skeletons (<set>_given.json, "
+                    "<set>_remeshed.json), to this directory");
 
 #ifdef HSKEL_HAVE_CGAL
   auto* remesh = app.add_subcommand("remesh", "Isotropic remeshing (CGAL) to give a pose its own triangulation");

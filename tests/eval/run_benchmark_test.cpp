@@ -218,6 +218,10 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(j["joints"][i]["positions"][1][c].get<double>(), x.positions[1](i, c), 1e-9) << run;
   }
+  // The given skeleton names the set's own pose files; the remeshed one the poses written beside it.
+  std::ifstream given(std::filesystem::path(o.remeshed_dir) / "synthetic_given.json");
+  const auto jg = nlohmann::json::parse(given);
+  for (size_t k = 0; k < d.poses.size(); ++k) EXPECT_EQ(jg["poses"][k].get<std::string>(), d.files[k]);
   std::ifstream remeshed(std::filesystem::path(o.remeshed_dir) / "synthetic_remeshed.json");
   const auto jr = nlohmann::json::parse(remeshed);
   for (size_t k = 0; k < d.poses.size(); ++k) {

@@ -118,9 +118,8 @@ TEST(ExtractSkeleton, SyntheticFigureJointsRecovered) {
               needed, err, worst);
   // Issue 3 asks for every true joint and a mean error under 2% of the diagonal. Measured: all 80 (16 per pose)
   // within 5%, mean error 0.0062, worst 0.026, CD-J2J 0.0062 (0.0073, 0.027 and 0.0085 with FitJointsOptions::lambda
-  // 1). (Before junctions were held within junction_reach
-  // of their Reeb node and lambda was raised to 1: 78 of 80, the chest junction 0.051 off in the two poses whose
-  // spine bends most.)
+  // 1). (Before junctions were held within junction_reach of their Reeb node and lambda was raised to 1: 78 of 80,
+  // the chest junction 0.051 off in the two poses whose spine bends most.)
   EXPECT_EQ(found, needed);
   EXPECT_LT(err, 0.02);
   EXPECT_LT(cd, 0.02);
