@@ -19,6 +19,7 @@
 #include "hskel/reeb/level_sets.h"
 #include "hskel/reeb/resample_isocurve.h"
 #include "hskel/skeleton/correct_source_side.h"
+#include "hskel/skeleton/drop_rigid_joints.h"
 #include "hskel/skeleton/end_margins.h"
 #include "hskel/skeleton/group_mirror_twins.h"
 #include "hskel/skeleton/limb_sections.h"
@@ -198,6 +199,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
       !(bone_exit_bend_range_degrees >= 0.0 && bone_exit_bend_range_degrees <= 180.0))
     return fail("bone_exit_radii must be finite and >= 0, bone_exit_split_radii >= 0, bone_exit_bend_range_degrees "
                 "in [0, 180]");
+  if (!(rigid_bend_degrees >= 0.0 && rigid_bend_degrees <= 180.0))
+    return fail("rigid_bend_degrees must be in [0, 180]");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -719,14 +722,15 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
     std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
-    if ((options.joint_kink_reach > 0.0 || options.joint_chain_reach > 0.0) && !maxima.empty()) {
-      std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
+    std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
+    if (!maxima.empty())
       for (size_t i = 0; i < members.size(); ++i)
         for (int k = 0; k < N; ++k) {
           std::vector<Eigen::Vector3d> path;
           for (int u : us) path.push_back(corr[members[i]][t_of[i].at(u)].curve[k]->center);
           paths.push_back(std::move(path));
         }
+    if ((options.joint_kink_reach > 0.0 || options.joint_chain_reach > 0.0) && !maxima.empty()) {
       maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
       // Bones that leave the limb in some pose get a joint between them, and the chain is placed again
       // (worst_exiting_bone.h): a peak hidden by a higher one's flank on one triangulation.
@@ -748,6 +752,16 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           maxima = place_at_kinks(seeds, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
         }
       }
+    }
+    // A limb's joints where it does not bend over the poses (drop_rigid_joints.h): a horn's.
+    if (limb[b] && options.rigid_bend_degrees > 0.0 && !maxima.empty()) {
+      RigidJointDrop drop = drop_rigid_joints(maxima, paths, N, options.rigid_bend_degrees);
+      for (size_t i = 0; i < drop.dropped.size(); ++i)
+        reporter.debug("branch " + std::to_string(b) + ": no joint at uniform level " +
+                       std::to_string(us[drop.dropped[i]]) + ": the limb's bend there varies by " +
+                       std::to_string(drop.bend_changes[i]) + " degrees over the poses, under " +
+                       std::to_string(options.rigid_bend_degrees));
+      maxima = std::move(drop.kept);
     }
     for (int t : maxima) {
       for (int m : members) candidates[m].push_back(us[t]);

@@ -789,6 +789,33 @@ TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
   EXPECT_EQ(without.given.joints.size(), without.remeshed.joints.size() + 1) << "the test no longer shows the case";
 }
 
+TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing) {
+  // The benchmark's seed-9 triangulations of the cow's 3 poses. Remeshed, a horn is about 1.5 edges in radius and
+  // the score reads its triangulation noise: each horn got 3 joints against 1 as given (29 and 34 joints, 0.0110 of
+  // the diagonal apart on the benchmark). The horn moves rigidly with the head: the bend between the principal
+  // axes of its centres on either side of its middle joint varies by 3.6 degrees over the poses, and that joint
+  // goes (ExtractOptions::rigid_bend_degrees). Here (the source mapped by position): 29 and 32 joints, 0.0083 apart;
+  // without it 29 and 34, 0.0108. The benchmark: 0.0085.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.005538, 0.908416, 1.079373});
+  auto run = [&](double rigid_bend) {
+    ExtractOptions o;
+    o.rigid_bend_degrees = rigid_bend;
+    const BothRuns r = extract_both(s, o);
+    std::printf("cow (benchmark seed 9), rigid_bend_degrees %.1f: %zu / %zu joints as given / remeshed, %.4f of the "
+                "diagonal apart\n",
+                rigid_bend, r.given.joints.size(), r.remeshed.joints.size(), r.apart);
+    return r;
+  };
+  const BothRuns with = run(ExtractOptions{}.rigid_bend_degrees);
+  const BothRuns without = run(0.0);
+  EXPECT_EQ(with.given.joints.size(), without.given.joints.size()) << "no joint of the poses as given goes";
+  EXPECT_EQ(with.remeshed.joints.size() + 2, without.remeshed.joints.size()) << "one joint per horn goes";
+  EXPECT_LT(with.apart, 0.0095);
+  EXPECT_GT(without.apart, 0.0100) << "the test no longer shows the case";
+}
+
 TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {
   // The cheburashka's body below its ears' junction is an inner branch. Its first isocurve, 0.037 of sqrt(area)
   // past the junction, carried a branch-root joint, which the angle filter dropped as given (160.9 degrees) and
