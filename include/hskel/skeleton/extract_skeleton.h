@@ -178,14 +178,15 @@ struct ExtractOptions {
   // poses (drop_rigid_joints.h; the least bending first, its neighbours measured again). On a thin limb the score
   // reads the triangulation's noise (a remeshed cow's horn, 1.5 edges in radius, got 3 joints against 1 as given);
   // over tens of sections the axes do not (the horn's middle joint: 3.6 degrees). Only limbs: a neck's or a spine's
-  // stretches reach into the body, and on the horse's gallop a neck joint bending by 4.5 degrees as given and 7
-  // remeshed was kept on one run only. Measured over the benchmark's seeds 1-15 (docs/benchmarks.md, twenty-fifth
-  // session), 0 -> 6: runs over 1% of the diagonal 4 -> 2 of 150, the mean of the ten real sets 0.00601 -> 0.00590,
-  // the cow 0.0081 -> 0.0070 (its seeds 9 and 14 0.0110 / 0.0117 -> 0.0085 / 0.0067) and its CD-J2J to the truth
-  // remeshed 0.0608 -> 0.0602; no other set changes by 0.0001. At --edge-jitter 0.3 (seeds 1-4): the mean 0.0068 ->
-  // 0.0066, runs over 1% 7 -> 6 of 40, the cow 0.0083 -> 0.0057; at 0.5: 0.0072 -> 0.0069, 6 -> 4, the cow 0.0095
-  // -> 0.0063. The cheburashka's wrists bend by 7.8 degrees over its poses as given; 10 degrees (measured against
-  // the reference pose's bend) dropped them: its invariance 0.0074 -> 0.0108. 0: off.
+  // stretches reach into the body, and on every branch the horse's gallop kept a neck joint on one run only (its bend
+  // 4.5 degrees off the reference's as given, 7 remeshed; the gallop 0.0036 -> 0.0041). Measured over the benchmark's
+  // seeds 1-15 (docs/benchmarks.md, twenty-fifth session), 0 -> 6: runs over 1% of the diagonal 4 -> 2 of 150, the
+  // mean of the ten real sets 0.00601 -> 0.00590, the cow 0.0081 -> 0.0070 (its seeds 9 and 14 0.0110 / 0.0117 ->
+  // 0.0085 / 0.0067) and its CD-J2J to the truth remeshed 0.0608 -> 0.0602; no other set's invariance changes (the
+  // Fox's CD-J2J remeshed 0.0396 -> 0.0397). At --edge-jitter 0.3 (seeds 1-4): the mean 0.0068 -> 0.0066, runs over
+  // 1% 7 -> 6 of 40, the cow 0.0083 -> 0.0057; at 0.5: 0.0072 -> 0.0069, 6 -> 4, the cow 0.0095 -> 0.0063. The
+  // cheburashka's wrists bend by 7.8 degrees over its poses as given, and 8 degrees drops them there: its invariance
+  // 0.0074 -> 0.0108 (11 of its 15 runs over 1%), its CD-J2J to the truth as given 0.0571 -> 0.0648. 0: off.
   double rigid_bend_degrees = 6.0;
   // Every leaf branch (a limb) leaving a junction gets a joint at its first corresponding isocurve (a hip, a
   // shoulder); the angle filter drops it where the limb goes straight on. An inner branch (a spine, a neck) gets
