@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <string>
 
 #include "hskel/core/error.h"
 #include "hskel/eval/shared_datasets.h"
@@ -626,6 +627,14 @@ BothRuns extract_both(const GivenAndRemeshed& s, const ExtractOptions& o = {}) {
   return r;
 }
 
+// extract_both, with its joint counts and their distance printed after `label`.
+BothRuns extract_both_reported(const GivenAndRemeshed& s, const ExtractOptions& o, const std::string& label) {
+  BothRuns r = extract_both(s, o);
+  std::printf("%s: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", label.c_str(),
+              r.given.joints.size(), r.remeshed.joints.size(), r.apart);
+  return r;
+}
+
 // Each extremity of the remeshed poses lies on the reference's limb. The poses as given share one triangulation, so
 // the reference's extremity is one material point in all of them, and each remeshed pose's extremity must lie within
 // `tolerance` of the diagonal of it (else it is another limb's: left and right swapped, or a hoof taken for the tail).
@@ -776,11 +785,7 @@ TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
   auto run = [&](double exit_radii) {
     ExtractOptions o;
     o.bone_exit_radii = exit_radii;
-    const BothRuns r = extract_both(s, o);
-    std::printf("cat (benchmark seed 10), bone_exit_radii %.2f: %zu / %zu joints as given / remeshed, %.4f of the "
-                "diagonal apart\n",
-                exit_radii, r.given.joints.size(), r.remeshed.joints.size(), r.apart);
-    return r;
+    return extract_both_reported(s, o, "cat (benchmark seed 10), bone_exit_radii " + std::to_string(exit_radii));
   };
   const BothRuns with = run(ExtractOptions{}.bone_exit_radii);
   EXPECT_EQ(with.given.joints.size(), with.remeshed.joints.size());
@@ -802,11 +807,7 @@ TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing)
   auto run = [&](double rigid_bend) {
     ExtractOptions o;
     o.rigid_bend_degrees = rigid_bend;
-    const BothRuns r = extract_both(s, o);
-    std::printf("cow (benchmark seed 9), rigid_bend_degrees %.1f: %zu / %zu joints as given / remeshed, %.4f of the "
-                "diagonal apart\n",
-                rigid_bend, r.given.joints.size(), r.remeshed.joints.size(), r.apart);
-    return r;
+    return extract_both_reported(s, o, "cow (benchmark seed 9), rigid_bend_degrees " + std::to_string(rigid_bend));
   };
   const BothRuns with = run(ExtractOptions{}.rigid_bend_degrees);
   const BothRuns without = run(0.0);
