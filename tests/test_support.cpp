@@ -80,6 +80,21 @@ Mesh torus(double R, double r, int major_segments, int minor_segments) {
   return Mesh(V, F);
 }
 
+std::vector<Eigen::Vector3d> turned_path(const std::vector<std::pair<int, double>>& turns, int positions) {
+  std::vector<Eigen::Vector3d> p{Eigen::Vector3d::Zero()};
+  double heading = 0.0;
+  for (int q = 1; q < positions; ++q) {
+    for (const auto& [at, degrees] : turns)
+      if (q - 1 == at) heading += degrees * M_PI / 180.0;
+    p.push_back(p.back() + 0.01 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
+  }
+  return p;
+}
+
+std::vector<Eigen::Vector3d> bent_path(int bend, double degrees, int positions) {
+  return turned_path({{bend, degrees}}, positions);
+}
+
 std::string shared_data(const std::string& relative) {
   const std::filesystem::path p = std::filesystem::path(HSKEL_SHARED_DATA_DIR) / relative;
   return std::filesystem::exists(p) ? p.string() : std::string();

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hskel/eval/shared_datasets.h"
 #include "hskel/mesh/mesh.h"
@@ -30,6 +33,12 @@ const SyntheticFigure& cached_synthetic_figure(int num_poses, double cell_size, 
 std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std::vector<size_t>& picked,
                                             const std::vector<double>& factor);
 #endif
+
+// A branch's centre path for the chain tests: `positions` points 0.01 apart, starting along x; at each (position,
+// degrees) of `turns` the path turns in the xy plane (the point at that position is the bend's vertex).
+std::vector<Eigen::Vector3d> turned_path(const std::vector<std::pair<int, double>>& turns, int positions = 41);
+// One turn of `degrees` at position `bend`.
+std::vector<Eigen::Vector3d> bent_path(int bend, double degrees, int positions = 41);
 
 // Absolute path of a file under ../shared/data, or "" when it does not exist (a newcomer's clone).
 std::string shared_data(const std::string& relative);

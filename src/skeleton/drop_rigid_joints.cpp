@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "chain_paths.h"
 #include "hskel/core/error.h"
 
 namespace hskel {
@@ -13,27 +14,14 @@ namespace {
 
 void check(const std::vector<int>& joints, const std::vector<std::vector<Eigen::Vector3d>>& paths,
            int poses) {
-  if (poses < 1 || paths.size() % static_cast<size_t>(poses) != 0)
-    throw InvalidInput("drop_rigid_joints: " + std::to_string(paths.size()) +
-                       " paths are not whole branches of " + std::to_string(poses) + " poses");
-  const size_t S = paths.empty() ? 0 : paths[0].size();
-  for (const auto& path : paths)
-    if (path.size() != S)
-      throw InvalidInput("drop_rigid_joints: the paths have not one point per position each");
-  for (size_t j = 0; j < joints.size(); ++j)
-    if (joints[j] < 0 || static_cast<size_t>(joints[j]) >= S || (j > 0 && joints[j] <= joints[j - 1]))
-      throw InvalidInput("drop_rigid_joints: joints must be increasing positions along the branch");
+  detail::check_chain("drop_rigid_joints", "joints", joints, paths,
+                      paths.empty() ? 0 : static_cast<int>(paths[0].size()), poses);
 }
 
 // The principal axis of path[lo..hi] (the covariance's leading eigenvector), oriented from path[lo] to
 // path[hi].
 Eigen::Vector3d principal_axis(const std::vector<Eigen::Vector3d>& path, int lo, int hi) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (int q = lo; q <= hi; ++q) mean += path[q];
-  mean /= static_cast<double>(hi - lo + 1);
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (int q = lo; q <= hi; ++q) C += (path[q] - mean) * (path[q] - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(detail::scatter(path, lo, hi));
   Eigen::Vector3d axis = eig.eigenvectors().col(2);  // eigenvalues ascending
   if (axis.dot(path[hi] - path[lo]) < 0.0) axis = -axis;
   return axis;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "chain_paths.h"
 #include "hskel/core/error.h"
 
 namespace hskel {
@@ -11,13 +12,10 @@ namespace hskel {
 double line_residual(const std::vector<std::vector<Eigen::Vector3d>>& paths, int from, int to) {
   double r = 0.0;
   for (const auto& path : paths) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int q = from; q <= to; ++q) mean += path[q];
-    mean /= static_cast<double>(to - from + 1);
-    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-    for (int q = from; q <= to; ++q) C += (path[q] - mean) * (path[q] - mean).transpose();
     // The residual is the scatter off the principal axis: the two smaller eigenvalues.
-    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C, Eigen::EigenvaluesOnly).eigenvalues();
+    const Eigen::Vector3d ev =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(detail::scatter(path, from, to), Eigen::EigenvaluesOnly)
+            .eigenvalues();
     r += ev(0) + ev(1);
   }
   return r;
@@ -28,11 +26,7 @@ std::vector<int> place_at_kinks(const std::vector<int>& maxima, const std::vecto
                                 const std::vector<std::vector<Eigen::Vector3d>>& paths) {
   const int S = static_cast<int>(s.size());
   if (static_cast<int>(allowed.size()) != S) throw InvalidInput("place_at_kinks: s and allowed differ in size");
-  for (const auto& path : paths)
-    if (static_cast<int>(path.size()) != S) throw InvalidInput("place_at_kinks: a path has not one point per position");
-  for (size_t j = 0; j < maxima.size(); ++j)
-    if (maxima[j] < 0 || maxima[j] >= S || (j > 0 && maxima[j] <= maxima[j - 1]))
-      throw InvalidInput("place_at_kinks: maxima must be increasing positions along the branch");
+  detail::check_chain("place_at_kinks", "maxima", maxima, paths, S, 1);
   const int m = static_cast<int>(maxima.size());
   if (m == 0) return {};
   const double r = m >= 2 ? chain_reach : reach;

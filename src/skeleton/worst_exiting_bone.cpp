@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "chain_paths.h"
 #include "hskel/core/error.h"
 
 namespace hskel {
@@ -22,15 +23,7 @@ std::optional<ExitingBone> worst_exiting_bone(const std::vector<int>& joints, co
   const int S = static_cast<int>(radius.size());
   if (static_cast<int>(allowed.size()) != S)
     throw InvalidInput("worst_exiting_bone: radius and allowed differ in size");
-  if (poses < 1 || paths.size() % static_cast<size_t>(poses) != 0)
-    throw InvalidInput("worst_exiting_bone: " + std::to_string(paths.size()) + " paths are not whole branches of " +
-                       std::to_string(poses) + " poses");
-  for (const auto& path : paths)
-    if (static_cast<int>(path.size()) != S)
-      throw InvalidInput("worst_exiting_bone: a path has not one point per position");
-  for (size_t j = 0; j < joints.size(); ++j)
-    if (joints[j] < 0 || joints[j] >= S || (j > 0 && joints[j] <= joints[j - 1]))
-      throw InvalidInput("worst_exiting_bone: joints must be increasing positions along the branch");
+  detail::check_chain("worst_exiting_bone", "joints", joints, paths, S, poses);
   if (S < 2 || paths.empty()) return std::nullopt;
 
   std::vector<double> inside;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "hskel/core/error.h"
+#include "test_support.h"
 
 namespace hskel {
 namespace {
@@ -18,14 +19,7 @@ constexpr int kPositions = 61;
 // 61 centres, 0.01 apart, along x up to position `joint` and from there on `degrees` off straight in the xy
 // plane.
 std::vector<Eigen::Vector3d> bent_path(int joint, double degrees) {
-  const double a = degrees * M_PI / 180.0;
-  std::vector<Eigen::Vector3d> p;
-  for (int q = 0; q < kPositions; ++q) {
-    const double u = 0.01 * (q - joint);
-    p.emplace_back(q <= joint ? Eigen::Vector3d(u, 0.0, 0.0)
-                              : Eigen::Vector3d(u * std::cos(a), u * std::sin(a), 0.0));
-  }
-  return p;
+  return test::bent_path(joint, degrees, kPositions);
 }
 
 // 61 centres along a quarter circle of radius 0.4 (a horn's curve), moved by `motion`, each displaced by up

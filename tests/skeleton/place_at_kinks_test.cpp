@@ -6,22 +6,13 @@
 #include <cmath>
 
 #include "hskel/core/error.h"
+#include "test_support.h"
 
 namespace hskel {
 namespace {
 
-// 41 positions 0.01 apart, starting along x; at each (position, degrees) of `turns` the path turns in the xy plane.
-std::vector<Eigen::Vector3d> turned_path(const std::vector<std::pair<int, double>>& turns) {
-  std::vector<Eigen::Vector3d> p{Eigen::Vector3d::Zero()};
-  double heading = 0.0;
-  for (int q = 1; q <= 40; ++q) {
-    for (const auto& [at, degrees] : turns)
-      if (q - 1 == at) heading += degrees * M_PI / 180.0;
-    p.push_back(p.back() + 0.01 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
-  }
-  return p;
-}
-std::vector<Eigen::Vector3d> bent_path(int bend, double degrees) { return turned_path({{bend, degrees}}); }
+using test::bent_path;
+using test::turned_path;
 
 std::vector<double> arc() {
   std::vector<double> s;
