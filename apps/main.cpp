@@ -290,6 +290,10 @@ int main(int argc, char** argv) {
   extract->add_option("--bone-exit-bend-range", x_opts.bone_exit_bend_range_degrees,
                       "A bone-exit joint is added only where its bend varies by at least this over the poses, degrees")
       ->capture_default_str();
+  extract->add_option("--plateau", x_opts.plateau_fraction,
+                      "On a head's or body's branch a joint goes to the centre of the run where the score is "
+                      "within this fraction of its maximum; 0: at the maximum")
+      ->capture_default_str();
   extract->add_option("--rigid-bend", x_opts.rigid_bend_degrees,
                       "A limb's joint is dropped where the limb's bend there varies by less than this over the "
                       "poses, degrees; 0: off")

@@ -25,6 +25,7 @@
 #include "hskel/skeleton/limb_sections.h"
 #include "hskel/skeleton/match_extremities.h"
 #include "hskel/skeleton/place_at_kinks.h"
+#include "hskel/skeleton/plateau_centres.h"
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/skeleton/skeleton_tree.h"
 #include "hskel/skeleton/worst_exiting_bone.h"
@@ -201,6 +202,7 @@ bool ExtractOptions::is_valid(std::string* why) const {
                 "in [0, 180]");
   if (!(rigid_bend_degrees >= 0.0 && rigid_bend_degrees <= 180.0))
     return fail("rigid_bend_degrees must be in [0, 180]");
+  if (!(plateau_fraction >= 0.0 && plateau_fraction < 1.0)) return fail("plateau_fraction must be in [0, 1)");
   if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
     return fail("angle_threshold_degrees must be in (0, 180]");
   return true;
@@ -722,6 +724,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
     std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
+    // On a branch cut by isocurves of f (a head's, a body's) each maximum moves to the centre of its plateau
+    // (plateau_centres.h): a neck's broad bump peaks at another place on each triangulation.
+    if (!limb[b] && options.plateau_fraction > 0.0 && !maxima.empty())
+      maxima = plateau_centres(maxima, seq, sv, al, options.plateau_fraction);
     std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
     if (!maxima.empty())
       for (size_t i = 0; i < members.size(); ++i)

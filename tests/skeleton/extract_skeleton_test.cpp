@@ -371,6 +371,12 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
     EXPECT_FALSE(twins.is_valid(&why)) << t;
     EXPECT_NE(why.find("twin_distance_tolerance"), std::string::npos);
   }
+  for (double f : {-0.1, 1.0}) {  // in [0, 1)
+    ExtractOptions plateau;
+    plateau.plateau_fraction = f;
+    EXPECT_FALSE(plateau.is_valid(&why)) << f;
+    EXPECT_NE(why.find("plateau_fraction"), std::string::npos);
+  }
 }
 
 // No source given (-1): the source is chosen on the reference (the head tip of the figure), said why, and
@@ -815,6 +821,47 @@ TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing)
   EXPECT_EQ(with.remeshed.joints.size() + 2, without.remeshed.joints.size()) << "one joint per horn goes";
   EXPECT_LT(with.apart, 0.0095);
   EXPECT_GT(without.apart, 0.0100) << "the test no longer shows the case";
+}
+
+// The first joint below the root (a neck's), averaged over the poses: the distance between the two runs' over each
+// pose's diagonal.
+double neck_joints_apart(const BothRuns& r, const std::vector<Mesh>& poses) {
+  auto neck = [](const ExtractResult& x) {
+    for (size_t j = 0; j < x.joints.size(); ++j)
+      if (x.joints[j].kind == "joint" && x.joints[j].parent >= 0 && x.joints[x.joints[j].parent].kind == "root")
+        return static_cast<int>(j);
+    return -1;
+  };
+  const int a = neck(r.given), b = neck(r.remeshed);
+  if (a < 0 || b < 0) return std::numeric_limits<double>::infinity();
+  double apart = 0.0;
+  for (size_t k = 0; k < poses.size(); ++k)
+    apart += (r.given.positions[k].row(a) - r.remeshed.positions[k].row(b)).norm() / poses[k].bbox_diagonal();
+  return apart / static_cast<double>(poses.size());
+}
+
+TEST(ExtractSkeleton, FoxNeckJointAtItsPlateausCentreOnTheBenchmarksSeed2Remeshing) {
+  // The benchmark's seed-2 triangulations of the Fox's 8 running poses. Along its head-to-neck branch the score is a
+  // broad bump (within 20% of its peak over a tenth of f's range) whose highest point moves with the triangulation:
+  // the neck joints were 0.037 of the diagonal apart (all joints 0.0091). At the bump's centre
+  // (ExtractOptions::plateau_fraction) they are 0.017 apart (all joints 0.0081), the same as on the benchmark.
+  HSKEL_REQUIRE_SHARED(dir, "gltf-rigged/Fox.glb");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(
+      data, "fox-run", {1.086178, 0.914656, 0.943930, 1.086104, 0.986691, 0.929303, 1.016128, 0.914901});
+  auto run = [&](double fraction) {
+    ExtractOptions o;
+    o.plateau_fraction = fraction;
+    const BothRuns r =
+        extract_both_reported(s, o, "Fox (benchmark seed 2), plateau_fraction " + std::to_string(fraction));
+    std::printf("  the neck joints %.4f of the diagonal apart\n", neck_joints_apart(r, s.d.poses));
+    return r;
+  };
+  const BothRuns with = run(ExtractOptions{}.plateau_fraction);
+  const BothRuns without = run(0.0);
+  EXPECT_LT(neck_joints_apart(with, s.d.poses), 0.02);
+  EXPECT_GT(neck_joints_apart(without, s.d.poses), 0.03) << "the test no longer shows the case";
+  EXPECT_LT(with.apart, without.apart);
 }
 
 TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {

@@ -1,0 +1,25 @@
+// A joint at the centre of its score's plateau, not at its highest point (ExtractOptions::plateau_fraction,
+// SPEC stage 6, between the score's maxima and the placement at kinks).
+//
+// Why: along a neck or a spine that bends evenly over a long stretch, the score is a broad bump, and its highest
+// point moves with the triangulation's noise. Measured on the Fox (the benchmark's seed 8): along its head-to-neck
+// branch the score stays within 20% of its peak over isovalues 0.38-0.44 of f on both triangulations, but peaks at
+// 0.425 as given and at 0.395 remeshed, and the neck joint lands 0.035 of the diagonal apart. The middle of the
+// bump does not hinge on which of its points is a few hundredths higher.
+#pragma once
+
+#include <vector>
+
+namespace hskel {
+
+// Each of `maxima` (increasing indices into `score`) moved to the centre of its plateau: the contiguous run of
+// `allowed` indices around it where the score is at least (1 - fraction) times its own, within half the way to
+// each neighbouring maximum. The centre is the mean of the run's arc lengths `arc`, each weighted by its score's
+// height above that level; the maximum moves to the run's index whose arc length is nearest it (the maximum
+// itself on a tie). fraction 0 leaves every maximum where it is. The result is increasing. Throws InvalidInput
+// when the sizes do not match, the fraction is not in [0, 1), or the maxima are not increasing allowed indices.
+std::vector<int> plateau_centres(const std::vector<int>& maxima, const std::vector<double>& score,
+                                 const std::vector<double>& arc, const std::vector<bool>& allowed,
+                                 double fraction);
+
+}  // namespace hskel
