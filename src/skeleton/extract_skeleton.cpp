@@ -726,8 +726,15 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
     // On a branch cut by isocurves of f (a head's, a body's) each maximum moves to the centre of its plateau
     // (plateau_centres.h): a neck's broad bump peaks at another place on each triangulation.
-    if (!limb[b] && options.plateau_fraction > 0.0 && !maxima.empty())
-      maxima = plateau_centres(maxima, seq, sv, al, options.plateau_fraction);
+    if (!limb[b] && options.plateau_fraction > 0.0 && !maxima.empty()) {
+      const std::vector<int> centres = plateau_centres(maxima, seq, sv, al, options.plateau_fraction);
+      for (size_t i = 0; i < maxima.size(); ++i)
+        if (centres[i] != maxima[i])
+          reporter.debug("branch " + std::to_string(b) + ": the score's maximum at uniform level " +
+                         std::to_string(us[maxima[i]]) + " moves to its plateau's centre, " +
+                         std::to_string(us[centres[i]]));
+      maxima = centres;
+    }
     std::vector<std::vector<Eigen::Vector3d>> paths;  // per member and pose, the centres at us
     if (!maxima.empty())
       for (size_t i = 0; i < members.size(); ++i)

@@ -27,8 +27,9 @@ std::vector<int> plateau_centres(const std::vector<int>& maxima, const std::vect
   out.reserve(maxima.size());
   for (int q = 0; q < n; ++q) {
     const int t = maxima[q];
-    // Half the way to each neighbour: the last index left of the midpoint, the first right of it, so that two
-    // neighbours' runs never share an index and the result stays increasing.
+    // Half the way to each neighbour: from the first index past the midpoint with the previous maximum to the last
+    // before the midpoint with the next, so that two neighbours' runs never share an index and the result stays
+    // increasing.
     const int first = q > 0 ? (maxima[q - 1] + t) / 2 + 1 : 0;
     const int last = q + 1 < n ? (t + maxima[q + 1] + 1) / 2 - 1 : T - 1;
     const double level = (1.0 - fraction) * score[t];
