@@ -22,6 +22,7 @@ std::vector<int> plateau_centres(const std::vector<int>& maxima, const std::vect
       throw InvalidInput("plateau_centres: the maxima must be increasing allowed indices (maximum " +
                          std::to_string(q) + " is " + std::to_string(t) + ")");
   }
+  if (fraction == 0.0) return maxima;
   const int n = static_cast<int>(maxima.size());
   std::vector<int> out;
   out.reserve(maxima.size());
@@ -36,9 +37,9 @@ std::vector<int> plateau_centres(const std::vector<int>& maxima, const std::vect
     int a = t, c = t;
     while (a - 1 >= first && allowed[a - 1] && score[a - 1] >= level) --a;
     while (c + 1 <= last && allowed[c + 1] && score[c + 1] >= level) ++c;
-    double weight = 0.0, moment = 0.0;
-    for (int u = a; u <= c; ++u) weight += score[u] - level, moment += (score[u] - level) * arc[u];
-    const double centre = weight > 0.0 ? moment / weight : arc[t];
+    double centre = 0.0;
+    for (int u = a; u <= c; ++u) centre += arc[u];
+    centre /= static_cast<double>(c - a + 1);
     int best = t;
     for (int u = a; u <= c; ++u)
       if (std::abs(arc[u] - centre) < std::abs(arc[best] - centre)) best = u;

@@ -844,7 +844,7 @@ TEST(ExtractSkeleton, FoxNeckJointAtItsPlateausCentreOnTheBenchmarksSeed2Remeshi
   // The benchmark's seed-2 triangulations of the Fox's 8 running poses. Along its head-to-neck branch the score is a
   // broad bump (within 20% of its peak over a tenth of f's range) whose highest point moves with the triangulation:
   // the neck joints were 0.037 of the diagonal apart (all joints 0.0091). At the bump's centre
-  // (ExtractOptions::plateau_fraction) they are 0.017 apart (all joints 0.0081), the same as on the benchmark.
+  // (ExtractOptions::plateau_fraction) they are 0.019 apart (all joints 0.0083), the same as on the benchmark.
   HSKEL_REQUIRE_SHARED(dir, "gltf-rigged/Fox.glb");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(

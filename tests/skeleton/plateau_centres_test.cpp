@@ -43,23 +43,24 @@ TEST(PlateauCentres, ABroadBumpGivesOneCentreWhereverItsRippleLifts) {
   EXPECT_EQ(centres[1], 50);
 }
 
-TEST(PlateauCentres, TheCentreWeighsEachPointByItsHeightAboveTheLevel) {
-  // Level 0.8 of the peak (1.0 at 2): the run is 2-4, weights 0.2, 0.1, 0.1, so the centre is at 2.75 and the
-  // nearest position 3.
-  const std::vector<double> score{0.0, 0.5, 1.0, 0.9, 0.9, 0.5, 0.0};
+TEST(PlateauCentres, TheCentreIsTheMeanArcLengthOfTheRun) {
+  // Level 0.8 of the peak (1.0 at 2): the run is 2-4 however little 3 and 4 clear the level, so its centre is at 3.
+  const std::vector<double> score{0.0, 0.5, 1.0, 0.85, 0.81, 0.5, 0.0};
   const std::vector<bool> all(score.size(), true);
   EXPECT_EQ(plateau_centres({2}, score, uniform_arc(score.size()), all, 0.2), std::vector<int>{3});
-  // The arc lengths count, not the indices. A run on both sides (1-4, weights 0.1, 0.2, 0.1, 0.1): evenly spaced,
-  // the centre is at 2.4 and stays at 2; with positions 3 and 4 farther on (arc lengths 3.5 and 6) it is at 2.9,
-  // nearest position 3.
+  // The arc lengths count, not the indices. A run on both sides (1-4): evenly spaced, its centre is at 2.5, a tie
+  // that keeps the maximum at 2; with positions 3 and 4 farther on (arc lengths 3.5 and 6) it is at 3.125, nearest
+  // position 3.
   const std::vector<double> both{0.0, 0.9, 1.0, 0.9, 0.9, 0.0};
   const std::vector<bool> all6(both.size(), true);
   EXPECT_EQ(plateau_centres({2}, both, uniform_arc(both.size()), all6, 0.2), std::vector<int>{2});
   EXPECT_EQ(plateau_centres({2}, both, {0.0, 1.0, 2.0, 3.5, 6.0, 7.0}, all6, 0.2), std::vector<int>{3});
-  // A sharp peak (its neighbours below the level) and fraction 0 leave the maximum where it is.
+  // A sharp peak (its neighbours below the level) and fraction 0 leave the maximum where it is, even on a flat top.
   EXPECT_EQ(plateau_centres({2}, {0.0, 0.5, 1.0, 0.7, 0.0}, uniform_arc(5), std::vector<bool>(5, true), 0.2),
             std::vector<int>{2});
   EXPECT_EQ(plateau_centres({2}, score, uniform_arc(score.size()), all, 0.0), std::vector<int>{2});
+  EXPECT_EQ(plateau_centres({1}, {0.0, 1.0, 1.0, 1.0, 0.0}, uniform_arc(5), std::vector<bool>(5, true), 0.0),
+            std::vector<int>{1});
   // A position that is not allowed (a margin) ends the run.
   std::vector<bool> margin = all;
   margin[4] = false;

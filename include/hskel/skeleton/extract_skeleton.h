@@ -126,15 +126,16 @@ struct ExtractOptions {
   double suppression = 0.08;
   double joint_threshold = 0.3;
   // On a branch cut by isocurves of f rather than limb sections (a head's, a neck's, a body's), each maximum of the
-  // score moves to the centre of its plateau: the run around it where the score is within plateau_fraction of its
-  // own, its arc lengths weighted by their height above that level (plateau_centres.h). A neck that bends evenly
-  // gives a broad bump whose highest point moves with the triangulation (the Fox's, seed 8: peaks at isovalues 0.425
-  // as given and 0.395 remeshed on one bump, its joints 0.035 of the diagonal apart). Measured over the benchmark's
-  // seeds 1-15 (docs/benchmarks.md, twenty-sixth session), 0 -> 0.2: the mean triangulation invariance of the ten
-  // real sets 0.00590 -> 0.00579, the samba 0.0047 -> 0.0037 (seed 14: its neck joints 0.031 -> 0.010 apart), the
-  // Fox 0.0083 -> 0.0079 (seed 2: 0.037 -> 0.017), the wolf 0.0079 -> 0.0081, the crane 0.0031 -> 0.0032; CD-J2J
-  // to the truth within 0.0004 (the synthetic figure 0.0094 -> 0.0096 as given). 0.1: 0.00584; 0.3: 0.00595 (the
-  // crane 0.0049); 0.2 on limbs too: 0.00582 (the lion 0.0049 -> 0.0051). 0: off.
+  // score moves to the centre of its plateau: the mean arc length of the run around it where the score is within
+  // plateau_fraction of its own (plateau_centres.h). A neck that bends evenly gives a broad bump whose highest point
+  // moves with the triangulation (the Fox's, seed 8: peaks at isovalues 0.425 as given and 0.395 remeshed on one
+  // bump, its joints 0.035 of the diagonal apart). Measured over the benchmark's seeds 1-15 (docs/benchmarks.md,
+  // twenty-sixth session), 0 -> 0.2: the mean triangulation invariance of the ten real sets 0.00590 -> 0.00581,
+  // runs over 1% 2 -> 1 of 150 (the Fox's seed 13 0.0105 -> 0.0095), the samba 0.0047 -> 0.0038 (seed 14: its neck
+  // joints 0.031 -> 0.008 apart), the Fox 0.0083 -> 0.0078, the wolf 0.0079 -> 0.0081, the crane 0.0031 -> 0.0036;
+  // CD-J2J to the truth within 0.0005 (the synthetic figure 0.0094 -> 0.0097 as given). The arc lengths weighted by
+  // their score's height above the level: 0.00579, 2 over (the Fox's seed 13 0.0100); 0.1 or 0.3 with those
+  // weights: 0.00584 and 0.00595 (the crane 0.0049). 0: off.
   double plateau_fraction = 0.2;
   double articulation_window = 2.0;
   // On a limb (a leaf branch cut by limb sections) the window after an isocurve, towards the tip, may be as short

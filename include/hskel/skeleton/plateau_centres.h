@@ -14,10 +14,10 @@ namespace hskel {
 
 // Each of `maxima` (increasing indices into `score`) moved to the centre of its plateau: the contiguous run of
 // `allowed` indices around it where the score is at least (1 - fraction) times its own, within half the way to
-// each neighbouring maximum. The centre is the mean of the run's arc lengths `arc`, each weighted by its score's
-// height above that level; the maximum moves to the run's index whose arc length is nearest it (the maximum
-// itself on a tie). fraction 0 leaves every maximum where it is. The result is increasing. Throws InvalidInput
-// when the sizes do not match, the fraction is not in [0, 1), or the maxima are not increasing allowed indices.
+// each neighbouring maximum. The centre is the mean of the run's arc lengths `arc`; the maximum moves to the
+// run's index whose arc length is nearest it (the maximum itself on a tie). fraction 0 leaves every maximum where
+// it is. The result is increasing. Throws InvalidInput when the sizes do not match, the fraction is not in [0, 1),
+// or the maxima are not increasing allowed indices.
 std::vector<int> plateau_centres(const std::vector<int>& maxima, const std::vector<double>& score,
                                  const std::vector<double>& arc, const std::vector<bool>& allowed,
                                  double fraction);
