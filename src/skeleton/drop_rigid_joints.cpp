@@ -67,7 +67,7 @@ RigidJointDrop drop_rigid_joints(const std::vector<int>& joints,
   RigidJointDrop out;
   std::vector<int>& kept = out.kept;
   kept = joints;
-  while (!kept.empty() && !paths.empty()) {
+  while (!kept.empty()) {  // check() threw if there are joints but no paths
     size_t least = 0;
     double change = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < kept.size(); ++i) {

@@ -103,6 +103,8 @@ TEST(DropRigidJoints, InvalidInputThrows) {
   EXPECT_THROW(drop_rigid_joints({kPositions}, paths, 2, 6.0), InvalidInput);  // off the path
   EXPECT_THROW(drop_rigid_joints({30}, paths, 2, -1.0), InvalidInput);
   EXPECT_THROW(bend_change_degrees({30}, 1, paths, 2), InvalidInput);
+  EXPECT_THROW(drop_rigid_joints({30}, {}, 2, 6.0), InvalidInput);  // joints but no paths
+  EXPECT_TRUE(drop_rigid_joints({}, {}, 2, 6.0).kept.empty());
   std::vector<std::vector<Eigen::Vector3d>> uneven = paths;
   uneven[1].pop_back();
   EXPECT_THROW(drop_rigid_joints({30}, uneven, 2, 6.0), InvalidInput);
