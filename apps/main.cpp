@@ -464,12 +464,16 @@ int main(int argc, char** argv) {
                   static_cast<long>(rest.joints.rows()));
       std::printf("  CD-J2J %.4f  CD-J2B %.4f  CD-B2B %.4f  (fractions of the bbox diagonal)\n", sc.cd_j2j, sc.cd_j2b,
                   sc.cd_b2b);
+      std::printf("  CD-J2J by direction: truth -> ours %.4f, ours -> truth %.4f\n", sc.j2j_truth_to_predicted,
+                  sc.j2j_predicted_to_truth);
       std::printf("  precision %.3f  recall %.3f  matched error %.4f  (tolerance %.3f)\n", sc.precision, sc.recall,
                   sc.matched_error, v_tol);
       if (!v_json.empty()) {
         write_text(v_json, nlohmann::json{{"result", p.string()},         {"truth", v_tgf},
                                           {"poses", N},                   {"cd_j2j", sc.cd_j2j},
                                           {"cd_j2b", sc.cd_j2b},          {"cd_b2b", sc.cd_b2b},
+                                          {"j2j_truth_to_predicted", sc.j2j_truth_to_predicted},
+                                          {"j2j_predicted_to_truth", sc.j2j_predicted_to_truth},
                                           {"precision", sc.precision},    {"recall", sc.recall},
                                           {"matched_error", sc.matched_error}, {"tolerance", v_tol}}
                                    .dump(1) +

@@ -237,6 +237,11 @@ std::string num(double v, const char* fmt = "%.3f") {
   return buf;
 }
 
+// CD-J2J's two directions, "truth->ours / ours->truth".
+std::string directions(const SkeletonScore& s) {
+  return num(s.j2j_truth_to_predicted) + " / " + num(s.j2j_predicted_to_truth);
+}
+
 void markdown_line(std::ostringstream& out, const std::vector<std::string>& cells) {
   out << "|";
   for (const auto& c : cells) out << " " << c << " |";
@@ -249,7 +254,8 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
   std::ostringstream out;
   const std::vector<std::string> head{"data set", "method", "poses", "triangles/pose", "map source", "harmonic",
                                       "Reeb graph", "joints", "optimise", "total s", "paper / ours", "peak MB",
-                                      "joints (truth)", "CD-J2J", "CD-J2B", "CD-B2B", "precision", "recall",
+                                      "joints (truth)", "CD-J2J", "truth->ours / ours->truth", "CD-J2B",
+                                      "CD-B2B", "precision", "recall",
                                       "length spread", "invariance", "source error", "wrong sides"};
   markdown_line(out, head);
   markdown_line(out, std::vector<std::string>(head.size(), "---"));
@@ -272,7 +278,8 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
                          r.paper_seconds > 0 && run == &r.remeshed ? num(r.paper_seconds / t.total, "%.0fx") : "–",
                          num(m.peak_mb, "%.0f"),
                          std::to_string(m.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
-                         m.scored ? num(m.score.cd_j2j) : "–", m.scored ? num(m.score.cd_j2b) : "–",
+                         m.scored ? num(m.score.cd_j2j) : "–", m.scored ? directions(m.score) : "–",
+                         m.scored ? num(m.score.cd_j2b) : "–",
                          m.scored ? num(m.score.cd_b2b) : "–", m.scored ? num(m.score.precision, "%.2f") : "–",
                          m.scored ? num(m.score.recall, "%.2f") : "–", num(m.length_spread, "%.1e"),
                          run == &r.remeshed ? num(r.invariance_cd_j2j) : "–",
@@ -295,7 +302,8 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
         q.insert(q.end(), {"1", num(p.faces, "%.0f"), "–", "–", "–", "–", "–", num(p.timings.total), "–",
                            num(p.peak_mb, "%.0f"),
                            std::to_string(p.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
-                           p.scored ? num(p.score.cd_j2j) : "–", p.scored ? num(p.score.cd_j2b) : "–",
+                           p.scored ? num(p.score.cd_j2j) : "–", p.scored ? directions(p.score) : "–",
+                           p.scored ? num(p.score.cd_j2b) : "–",
                            p.scored ? num(p.score.cd_b2b) : "–", p.scored ? num(p.score.precision, "%.2f") : "–",
                            p.scored ? num(p.score.recall, "%.2f") : "–", "–", "–", "–", "–"});
       }
@@ -304,7 +312,9 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
   }
   out << "\nStage columns are seconds of the extraction (remeshing itself not included); "
          "\"peak MB\" is the resident memory the run added at its peak; \"paper / ours\" divides the paper's Table 1 total for the same setting by ours. CD columns are "
-         "fractions of each pose's bounding-box diagonal, averaged over the poses; precision and recall count "
+         "fractions of each pose's bounding-box diagonal, averaged over the poses; CD-J2J is the mean of the two "
+         "directions shown next to it: truth->ours is high where a rig joint has none of ours near it, "
+         "ours->truth where we have joints the rig has none near (a limb it leaves out); precision and recall count "
          "joints matched one-to-one within the tolerance. \"length spread\" is the largest relative difference of "
          "a bone's length across poses; \"invariance\" is CD-J2J between the joints from the poses as given and "
          "from the remeshed poses; \"source error\" is the distance, mean / largest over the poses, between each "
@@ -339,7 +349,10 @@ nlohmann::json run_json(const BenchmarkRun& r) {
   j["peak_mb"] = finite_or_null(r.peak_mb);
   j["length_spread"] = finite_or_null(r.length_spread);
   if (r.scored)
-    j["score"] = {{"cd_j2j", r.score.cd_j2j},       {"cd_j2b", r.score.cd_j2b},       {"cd_b2b", r.score.cd_b2b},
+    j["score"] = {{"cd_j2j", r.score.cd_j2j},
+                  {"j2j_truth_to_predicted", r.score.j2j_truth_to_predicted},
+                  {"j2j_predicted_to_truth", r.score.j2j_predicted_to_truth},
+                  {"cd_j2b", r.score.cd_j2b},       {"cd_b2b", r.score.cd_b2b},
                   {"precision", r.score.precision}, {"recall", r.score.recall},       {"matched_error", r.score.matched_error}};
   return j;
 }

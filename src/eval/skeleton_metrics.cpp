@@ -8,17 +8,18 @@
 #include "hskel/core/error.h"
 
 namespace hskel {
-namespace {
 
-double mean_nearest(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to) {
+double mean_nearest_joint_distance(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to) {
   if (from.rows() == 0 || to.rows() == 0) throw InvalidInput("chamfer distance of an empty point set");
   double s = 0.0;
   for (int i = 0; i < from.rows(); ++i) s += std::sqrt((to.rowwise() - from.row(i)).rowwise().squaredNorm().minCoeff());
   return s / static_cast<double>(from.rows());
 }
 
+namespace {
+
 double mean_to_bones(const Eigen::MatrixX3d& points, const Skeleton& s) {
-  if (s.bones.empty()) return mean_nearest(points, s.joints);
+  if (s.bones.empty()) return mean_nearest_joint_distance(points, s.joints);
   double sum = 0.0;
   for (int i = 0; i < points.rows(); ++i) {
     double best = std::numeric_limits<double>::infinity();
@@ -58,7 +59,7 @@ Skeleton skeleton_from_parents(const Eigen::MatrixX3d& joints, const std::vector
 }
 
 double chamfer_joint_to_joint(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B) {
-  return 0.5 * (mean_nearest(A, B) + mean_nearest(B, A));
+  return 0.5 * (mean_nearest_joint_distance(A, B) + mean_nearest_joint_distance(B, A));
 }
 
 double chamfer_joint_to_bone(const Skeleton& A, const Skeleton& B) {
@@ -115,7 +116,11 @@ SkeletonScore score_skeletons(const std::vector<Skeleton>& predicted, const std:
   for (size_t k = 0; k < predicted.size(); ++k) {
     const double d = diagonal[k];
     if (!(d > 0.0)) throw InvalidInput("score_skeletons: the diagonal must be positive");
-    s.cd_j2j += chamfer_joint_to_joint(predicted[k].joints, truth[k].joints) / d / n;
+    const double to_truth = mean_nearest_joint_distance(predicted[k].joints, truth[k].joints) / d / n;
+    const double from_truth = mean_nearest_joint_distance(truth[k].joints, predicted[k].joints) / d / n;
+    s.j2j_predicted_to_truth += to_truth;
+    s.j2j_truth_to_predicted += from_truth;
+    s.cd_j2j += 0.5 * (to_truth + from_truth);
     s.cd_j2b += chamfer_joint_to_bone(predicted[k], truth[k]) / d / n;
     s.cd_b2b += chamfer_bone_to_bone(predicted[k], truth[k], 0.005 * d) / d / n;
     const JointMatching m = match_joints(predicted[k].joints, truth[k].joints, tolerance * d);

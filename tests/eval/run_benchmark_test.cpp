@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "hskel/core/error.h"
 #include "hskel/eval/shared_datasets.h"
@@ -111,7 +114,22 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_TRUE(jr.at("lbs_rmse").is_null());  // NaN is written as null, not as invalid JSON
   EXPECT_TRUE(jr.at("paper_seconds").is_null());
   EXPECT_NEAR(jr["given"]["score"]["cd_j2j"].get<double>(), r.given.score.cd_j2j, 1e-12);
+  // CD-J2J is the mean of its two directions, both written out.
+  EXPECT_NEAR(0.5 * (jr["given"]["score"]["j2j_truth_to_predicted"].get<double>() +
+                     jr["given"]["score"]["j2j_predicted_to_truth"].get<double>()),
+              r.given.score.cd_j2j, 1e-12);
   EXPECT_EQ(jr["given"]["joints"].get<int>(), r.given.joints);
+  // Every row of the table has as many cells as its header.
+  std::istringstream lines(md);
+  std::string line;
+  long header_bars = -1;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] != '|') continue;
+    const long bars = std::count(line.begin(), line.end(), '|');
+    if (header_bars < 0) header_bars = bars;
+    EXPECT_EQ(bars, header_bars) << line;
+  }
+  EXPECT_GT(header_bars, 20);
 #ifdef HSKEL_HAVE_CGAL
   EXPECT_NEAR(jr["source_error"]["max"].get<double>(), r.source_error_max, 1e-12);
 #endif

@@ -14,6 +14,9 @@ TEST(SkeletonMetrics, ChamferJointToJointHandComputed) {
   // A->B: (1 + sqrt(5)) / 2; B->A: 1. Symmetric mean: ((1 + sqrt 5)/2 + 1) / 2.
   EXPECT_NEAR(chamfer_joint_to_joint(A, B), ((1.0 + std::sqrt(5.0)) / 2.0 + 1.0) / 2.0, 1e-12);
   EXPECT_DOUBLE_EQ(chamfer_joint_to_joint(A, A), 0.0);
+  EXPECT_NEAR(mean_nearest_joint_distance(A, B), (1.0 + std::sqrt(5.0)) / 2.0, 1e-12);
+  EXPECT_NEAR(mean_nearest_joint_distance(B, A), 1.0, 1e-12);
+  EXPECT_THROW(mean_nearest_joint_distance(Eigen::MatrixX3d(0, 3), B), InvalidInput);
 }
 
 TEST(SkeletonMetrics, JointToBoneAndBoneToBoneOfParallelSegments) {
@@ -75,7 +78,27 @@ TEST(SkeletonMetrics, ScoreOfIdenticalSkeletonsIsPerfect) {
   EXPECT_NEAR(sh.cd_j2j, 0.05, 1e-12);
   EXPECT_NEAR(sh.cd_j2b, 0.05, 1e-12);
   EXPECT_NEAR(sh.cd_b2b, 0.05, 1e-12);
+  EXPECT_NEAR(sh.j2j_truth_to_predicted, 0.05, 1e-12);
+  EXPECT_NEAR(sh.j2j_predicted_to_truth, 0.05, 1e-12);
   EXPECT_THROW(score_skeletons({s}, {s, s}, {1.0}), InvalidInput);
+}
+
+TEST(SkeletonMetrics, AnExtraLimbRaisesOnlyThePredictedToTruthDirection) {
+  // The truth: a chain of three joints. Ours: the same chain and a branch of two joints the rig leaves out,
+  // 1 and 2 from the truth's nearest joint (like a horn). Diagonal 2, two poses (the same in both).
+  Eigen::MatrixX3d t(3, 3), p(5, 3);
+  t << 0, 0, 0, 1, 0, 0, 1, 1, 0;
+  p << 0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 2, 0, 1, 3, 0;
+  const Skeleton truth = skeleton_from_parents(t, {-1, 0, 1});
+  const Skeleton ours = skeleton_from_parents(p, {-1, 0, 1, 2, 3});
+  const SkeletonScore sc = score_skeletons({ours, ours}, {truth, truth}, {2.0, 2.0});
+  EXPECT_NEAR(sc.j2j_truth_to_predicted, 0.0, 1e-12);
+  EXPECT_NEAR(sc.j2j_predicted_to_truth, (1.0 + 2.0) / 5.0 / 2.0, 1e-12);  // 0.3
+  EXPECT_NEAR(sc.cd_j2j, 0.5 * (0.0 + 0.3), 1e-12);
+  // Swapped roles: the rig has the branch and we do not.
+  const SkeletonScore sw = score_skeletons({truth}, {ours}, {2.0});
+  EXPECT_NEAR(sw.j2j_truth_to_predicted, 0.3, 1e-12);
+  EXPECT_NEAR(sw.j2j_predicted_to_truth, 0.0, 1e-12);
 }
 
 }  // namespace

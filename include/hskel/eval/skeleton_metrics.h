@@ -23,6 +23,10 @@ struct Skeleton {
 // Builds the bone list from a parent array (-1 = root).
 Skeleton skeleton_from_parents(const Eigen::MatrixX3d& joints, const std::vector<int>& parent);
 
+// The mean over the joints of `from` of the distance to the nearest joint of `to`: one direction of CD-J2J.
+// Against a truth rig, truth -> predicted is high where a rig joint has none of ours near it, predicted ->
+// truth where we have joints the rig has none near (a limb it leaves out). Throws InvalidInput on an empty set.
+double mean_nearest_joint_distance(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to);
 double chamfer_joint_to_joint(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B);
 double chamfer_joint_to_bone(const Skeleton& A, const Skeleton& B);
 double chamfer_bone_to_bone(const Skeleton& A, const Skeleton& B, double bone_sample_step);
@@ -44,6 +48,8 @@ namespace hskel {
 struct SkeletonScore {
   // Means over the poses, each distance divided by that pose's bounding-box diagonal.
   double cd_j2j = 0.0, cd_j2b = 0.0, cd_b2b = 0.0;
+  // CD-J2J's two directions (cd_j2j is their mean): truth -> predicted and predicted -> truth.
+  double j2j_truth_to_predicted = 0.0, j2j_predicted_to_truth = 0.0;
   double precision = 0.0, recall = 0.0;  // Hungarian matching within `tolerance` x diagonal
   double matched_error = 0.0;            // mean distance of the matched pairs / diagonal
   int poses = 0;
