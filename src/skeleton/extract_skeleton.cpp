@@ -789,11 +789,21 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   }
 
   // Junctions a short inner branch apart are one junction (a pelvis where the tail and the legs split off at
-  // slightly different values of f): the short branch is collapsed into its parent's end.
+  // slightly different values of f): the short branch is collapsed into its parent's end. A branch below a
+  // collapsed one is measured from the junction it then hangs from, through the collapsed branches, against the
+  // radius there: three parts leaving a head at nearly one value of f (a cow's two horn-and-ear pairs and its body)
+  // split in either order, and the order must not decide which junctions are one (measured: the cow's seed-1
+  // remeshing split its head at f = 0.593 and 0.598, 8.6 apart, and its second pair's junction was 32.4 from
+  // the head's; as given the pairs leave the head's junction 25.0 and 26.2 from it, on a head of radius 39.2).
   std::vector<bool> collapsed(NB, false);
+  std::vector<double> branch_length(NB, 0.0);  // of the inner branches measured below
   for (int b = 0; b < NB; ++b) {
     const int p = trees[R].branches[b].parent;
-    if (p < 0 || is_leaf[b] || corr[p].empty()) continue;
+    if (p < 0 || is_leaf[b]) continue;
+    int from = p;  // the branch whose end b's near junction is once the collapsed branches are one junction
+    double above = 0.0;
+    while (collapsed[from]) above += branch_length[from], from = trees[R].branches[from].parent;
+    if (corr[from].empty()) continue;
     // The branch's length along its axis (through its isocurves' centres), median over the poses: its Reeb
     // nodes are saddle vertices on the surface, which on a short belly lie close below the body's axis
     // (measured: a cow's armpit and groin saddles 42 apart on a body of radius 48, its chest and pelvis 95).
@@ -808,8 +818,9 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       }
     }
     std::nth_element(lengths.begin(), lengths.begin() + N / 2, lengths.end());
-    const double length = lengths[N / 2];
-    const double radius = corr[p].back().curve[R]->length / (2.0 * M_PI);
+    branch_length[b] = lengths[N / 2];
+    const double length = above + branch_length[b];
+    const double radius = corr[from].back().curve[R]->length / (2.0 * M_PI);
     collapsed[b] = length < options.junction_merge * radius;
     if (collapsed[b])
       reporter.debug("branch " + std::to_string(b) + " collapsed: its junctions are " + std::to_string(length) +

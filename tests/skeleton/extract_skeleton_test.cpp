@@ -864,6 +864,32 @@ TEST(ExtractSkeleton, FoxNeckJointAtItsPlateausCentreOnTheBenchmarksSeed2Remeshi
   EXPECT_LT(with.apart, without.apart);
 }
 
+TEST(ExtractSkeleton, CowHeadIsOneJunctionWhicheverOrderItsPartsSplitOffOnTheBenchmarksSeed1Remeshing) {
+  // The benchmark's seed-1 triangulations of the cow's 3 poses. Its body and its two horn-and-ear pairs leave the
+  // head at nearly one value of f. As given, both pairs split off at the head's junction, 25.0 and 26.2 from it on a
+  // head of radius 39.2, and both inner branches are collapsed into it. Remeshed, one pair splits off first, the
+  // body and the other pair 8.6 further on; that short branch is collapsed, and the other pair's branch below it
+  // (23.7 long) was measured from there alone and kept, a junction 0.02 of the diagonal from any joint as given.
+  // Measured through the collapsed branch from the head's junction (32.4 against the radius 32.8 there) it is
+  // collapsed too: the same junctions on both runs.
+  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
+  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
+  const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.074770, 1.018391, 1.088591});
+  const BothRuns r = extract_both_reported(s, {}, "cow (benchmark seed 1)");
+  auto count = [](const ExtractResult& x, const std::string& kind) {
+    return std::count_if(x.joints.begin(), x.joints.end(), [&](const ExtractedJoint& j) { return j.kind == kind; });
+  };
+  auto inner_branches = [](const ExtractResult& x) {
+    return std::count_if(x.branches.begin(), x.branches.end(), [](const std::vector<int>& l) { return l.size() > 1; });
+  };
+  std::printf("  junctions %ld / %ld, inner branches %ld / %ld\n", static_cast<long>(count(r.given, "junction")),
+              static_cast<long>(count(r.remeshed, "junction")), static_cast<long>(inner_branches(r.given)),
+              static_cast<long>(inner_branches(r.remeshed)));
+  ASSERT_GT(inner_branches(r.remeshed), inner_branches(r.given)) << "the test no longer shows the case";
+  EXPECT_EQ(count(r.given, "junction"), count(r.remeshed, "junction"));
+  EXPECT_LT(r.apart, 0.0085);
+}
+
 TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {
   // The cheburashka's body below its ears' junction is an inner branch. Its first isocurve, 0.037 of sqrt(area)
   // past the junction, carried a branch-root joint, which the angle filter dropped as given (160.9 degrees) and

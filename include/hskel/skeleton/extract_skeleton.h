@@ -214,7 +214,9 @@ struct ExtractOptions {
   bool branch_root_joints = true;
   // An inner branch shorter than junction_merge times the body's radius there (the local radius of the parent
   // branch's last isocurve) is collapsed: its junctions are one joint. Its length is measured along its axis,
-  // through its isocurves' centres (median over the poses).
+  // through its isocurves' centres (median over the poses). Below a collapsed branch, both are measured from the
+  // junction the branch then hangs from, through the collapsed branches: the order in which parts that leave a
+  // body at nearly one value of f split off does not decide which junctions are one.
   double junction_merge = 1.0;
   // A junction sits where its branches' axes meet, but at most junction_reach times the body's radius from its
   // Reeb-graph node: axes nearly parallel (legs below a spine) meet anywhere along them. Measured on the
