@@ -149,7 +149,7 @@ int run_extract(const std::vector<std::string>& files, const std::vector<hskel::
   for (size_t k = 0; k < r.poses.size(); ++k) {
     const auto& p = r.poses[k];
     std::printf("  pose %2zu: %6d faces, source %6d (%s, error %.3f), Reeb %d nodes/%d key, %d contracted\n", k,
-                meshes[k].num_faces(), p.source_vertex, p.source_method.c_str(), p.source_error, p.reeb_nodes,
+                meshes[k].num_faces(), p.source_vertex, hskel::to_string(p.source_method), p.source_error, p.reeb_nodes,
                 p.reeb_key_nodes, p.contracted_branches);
   }
   std::printf("  bone-length spread across poses: %.3g (relative); optimiser: %s, cost %.4g -> %.4g in %d iterations\n",
@@ -209,35 +209,35 @@ int main(int argc, char** argv) {
   extract->add_option("--source", x_source.point, "Source point X,Y,Z on the reference pose (snapped to a vertex)");
   extract->add_option("--reference", x_opts.reference, "Index of the reference pose")->capture_default_str();
   extract->add_option("--levels", x_opts.reeb.num_levels, "Uniform isovalues of the Reeb graph")->capture_default_str();
-  extract->add_option("--min-persistence", x_opts.harmonic.min_persistence, "Relative persistence of an extremity")
+  extract->add_option("--min-persistence", x_opts.constraints.harmonic.min_persistence, "Relative persistence of an extremity")
       ->capture_default_str();
-  extract->add_option("--symmetry-tolerance", x_opts.harmonic.symmetry_tolerance,
+  extract->add_option("--symmetry-tolerance", x_opts.constraints.harmonic.symmetry_tolerance,
                       "With --distance-groups: relative tolerance for symmetric boundary values")
       ->capture_default_str();
   bool x_distance_groups = false;
   extract->add_flag("--distance-groups", x_distance_groups,
                     "Extremities at similar distances from the source share a boundary value (the paper) instead "
                     "of mirror twins only");
-  extract->add_option("--twin-distance-tolerance", x_opts.twin_distance_tolerance,
+  extract->add_option("--twin-distance-tolerance", x_opts.constraints.twin_distance_tolerance,
                       "Mirror twins' distances to the source differ by at most this fraction")
       ->capture_default_str();
-  extract->add_option("--constraint-radius", x_opts.harmonic.constraint_radius,
+  extract->add_option("--constraint-radius", x_opts.constraints.harmonic.constraint_radius,
                       "Radius of the constraint discs / sqrt(area); 0: single vertices")
       ->capture_default_str();
-  extract->add_option("--constraint-max-edge", x_opts.harmonic.constraint_max_edge,
+  extract->add_option("--constraint-max-edge", x_opts.constraints.harmonic.constraint_max_edge,
                       "Longest edge near a constraint disc when f is solved / disc radius (finer there); 0: off")
       ->capture_default_str();
-  extract->add_option("--joint-threshold", x_opts.joint_threshold, "Fraction of the largest D a joint must reach")
+  extract->add_option("--joint-threshold", x_opts.detection.threshold, "Fraction of the largest D a joint must reach")
       ->capture_default_str();
-  extract->add_option("--suppression", x_opts.suppression, "Smallest distance between joints of a branch / sqrt(area)")
+  extract->add_option("--suppression", x_opts.detection.suppression, "Smallest distance between joints of a branch / sqrt(area)")
       ->capture_default_str();
-  extract->add_option("--end-margin", x_opts.end_margin,
+  extract->add_option("--end-margin", x_opts.score.end_margin,
                       "No joint within this many local radii of a branch end (its edge tapered, --end-margin-taper)")
       ->capture_default_str();
-  extract->add_option("--end-margin-taper", x_opts.end_margin_taper,
+  extract->add_option("--end-margin-taper", x_opts.score.end_margin_taper,
                       "Half-width of the end margin's tapered edge, local radii; 0: a hard edge")
       ->capture_default_str();
-  extract->add_option("--pointed-tip-ratio", x_opts.pointed_tip_ratio,
+  extract->add_option("--pointed-tip-ratio", x_opts.score.pointed_tip_ratio,
                       "A limb whose tip's radius is under this times its median radius measures its tip margin in "
                       "the median radius; 0: off")
       ->capture_default_str();
@@ -247,68 +247,68 @@ int main(int argc, char** argv) {
                       "--curvature-outlier-poses)")
       ->check(CLI::IsMember({"mean", "largest"}))
       ->capture_default_str();
-  extract->add_option("--curvature-outlier-poses", x_opts.curvature_outlier_poses,
+  extract->add_option("--curvature-outlier-poses", x_opts.score.curvature_outlier_poses,
                       "With --curvature-change largest, D ignores this many poses' largest curvature changes (0: "
                       "the paper's largest change)")
       ->capture_default_str();
-  extract->add_option("--curvature-smoothing", x_opts.curvature_smoothing,
+  extract->add_option("--curvature-smoothing", x_opts.score.curvature_smoothing,
                       "D compares the mean curvature smoothed at this scale / sqrt(area); 0: per vertex")
       ->capture_default_str();
-  extract->add_option("--mirror-tolerance", x_opts.mirror_tolerance,
+  extract->add_option("--mirror-tolerance", x_opts.constraints.mirror_tolerance,
                       "Descriptor difference below which extremities are mirror twins (one boundary value, shared "
                       "joints)")
       ->capture_default_str();
   bool x_no_limb_sections = false;
   extract->add_flag("--no-limb-sections", x_no_limb_sections,
                     "Limbs by the isocurves of f (the paper) instead of sections by distance from their tip");
-  extract->add_option("--limb-section-step", x_opts.limb_section_step, "Spacing of limb sections / sqrt(area)")
+  extract->add_option("--limb-section-step", x_opts.correspondence.limb_section_step, "Spacing of limb sections / sqrt(area)")
       ->capture_default_str();
-  extract->add_option("--limb-saddle-offset", x_opts.limb_saddle_offset,
+  extract->add_option("--limb-saddle-offset", x_opts.correspondence.limb_saddle_offset,
                       "Limb sections start at the loop of f this many level spacings past the split saddle; 0: at "
                       "the first isocurve of f")
       ->capture_default_str();
-  extract->add_option("--limb-growth", x_opts.limb_growth,
+  extract->add_option("--limb-growth", x_opts.correspondence.limb_growth,
                       "Limb sections go past the split saddle while their radius grows by less than this")
       ->capture_default_str();
-  extract->add_option("--junction-merge", x_opts.junction_merge,
+  extract->add_option("--junction-merge", x_opts.topology.junction_merge,
                       "Junctions less than this many body radii apart along the body's axis are one joint")
       ->capture_default_str();
-  extract->add_option("--kink-reach", x_opts.joint_kink_reach,
+  extract->add_option("--kink-reach", x_opts.placement.kink_reach,
                       "A joint moves at most this far (arc length / sqrt(area)) to where its branch bends; 0: off")
       ->capture_default_str();
-  extract->add_option("--chain-reach", x_opts.joint_chain_reach,
+  extract->add_option("--chain-reach", x_opts.placement.chain_reach,
                       "On a branch with several joints, each moves at most this far (arc length / sqrt(area)) to "
                       "where the whole chain is best cut into straight stretches; 0: they stay")
       ->capture_default_str();
-  extract->add_option("--bone-exit-radii", x_opts.bone_exit_radii,
+  extract->add_option("--bone-exit-radii", x_opts.placement.bone_exit_radii,
                       "A bone whose limb's centres lie more than this many local radii from it in some pose gets a "
                       "joint between; 0: off")
       ->capture_default_str();
-  extract->add_option("--bone-exit-split", x_opts.bone_exit_split_radii,
+  extract->add_option("--bone-exit-split", x_opts.placement.bone_exit_split_radii,
                       "A bone-exit joint is added only where it brings both new bones within this many radii")
       ->capture_default_str();
-  extract->add_option("--bone-exit-bend-range", x_opts.bone_exit_bend_range_degrees,
+  extract->add_option("--bone-exit-bend-range", x_opts.placement.bone_exit_bend_range_degrees,
                       "A bone-exit joint is added only where its bend varies by at least this over the poses, degrees")
       ->capture_default_str();
-  extract->add_option("--plateau", x_opts.plateau_fraction,
+  extract->add_option("--plateau", x_opts.placement.plateau_fraction,
                       "On a head's or body's branch a joint goes to the centre of the run where the score is "
                       "within this fraction of its maximum; 0: at the maximum")
       ->capture_default_str();
-  extract->add_option("--rigid-bend", x_opts.rigid_bend_degrees,
+  extract->add_option("--rigid-bend", x_opts.placement.rigid_bend_degrees,
                       "A limb's joint is dropped where the limb's bend there varies by less than this over the "
                       "poses, degrees; 0: off")
       ->capture_default_str();
-  extract->add_option("--junction-reach", x_opts.junction_reach,
+  extract->add_option("--junction-reach", x_opts.topology.junction_reach,
                       "A junction moves at most this many body radii from its Reeb node to where the axes meet")
       ->capture_default_str();
-  extract->add_option("--angle-threshold", x_opts.angle_threshold_degrees, "Angle filter threshold, degrees")
+  extract->add_option("--angle-threshold", x_opts.topology.angle_threshold_degrees, "Angle filter threshold, degrees")
       ->capture_default_str();
-  extract->add_option("--lambda", x_opts.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
-  extract->add_option("--fit-tolerance", x_opts.fit.function_tolerance,
+  extract->add_option("--lambda", x_opts.refine.fit.lambda, "Weight keeping joints near the Reeb graph")->capture_default_str();
+  extract->add_option("--fit-tolerance", x_opts.refine.fit.function_tolerance,
                       "Stage 7 stops when an iteration lowers the cost by less than this fraction")
       ->capture_default_str();
   extract->add_flag("--no-refine", x_no_refine, "Skip the bone-length refinement (stage 7)");
-  extract->add_option("--pose-sources", x_opts.pose_sources,
+  extract->add_option("--pose-sources", x_opts.source.pose_sources,
                       "Explicit source vertex per pose (one per pose, -1 = map from the reference)")
       ->delimiter(',');
 
@@ -411,11 +411,11 @@ int main(int argc, char** argv) {
       std::printf("harmonic field of %s -> %s\n", h_in.c_str(), h_out.c_str());
       print_harmonic_summary(mesh, r);
     } else if (extract->parsed()) {
-      if (x_no_refine) x_opts.refine = false;
-      if (x_no_limb_sections) x_opts.limb_sections = false;
-      if (x_distance_groups) x_opts.twin_groups = false;
-      x_opts.curvature_change = x_curvature_change == "largest" ? hskel::ExtractOptions::CurvatureChange::largest
-                                                                : hskel::ExtractOptions::CurvatureChange::mean;
+      if (x_no_refine) x_opts.refine.enabled = false;
+      if (x_no_limb_sections) x_opts.correspondence.limb_sections = false;
+      if (x_distance_groups) x_opts.constraints.twin_groups = false;
+      x_opts.score.curvature_change = x_curvature_change == "largest" ? hskel::CurvatureChange::largest
+                                                                : hskel::CurvatureChange::mean;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<hskel::Mesh> meshes;
       for (const auto& f : x_in) meshes.push_back(hskel::read_mesh(f, {}, reporter));

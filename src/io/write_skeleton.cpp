@@ -36,7 +36,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
     json ji;
     ji["name"] = r.joints[i].name;
     ji["parent"] = r.joints[i].parent;
-    ji["kind"] = r.joints[i].kind;
+    ji["kind"] = to_string(r.joints[i].kind);
     ji["branch"] = r.joints[i].branch;
     ji["isovalue"] = r.joints[i].isovalue;
     json pos = json::array(), init = json::array();
@@ -59,7 +59,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
   for (size_t k = 0; k < r.poses.size(); ++k) {
     const PoseReport& p = r.poses[k];
     src.push_back(
-        {{"vertex", p.source_vertex}, {"method", p.source_method}, {"descriptor_error", p.source_error}});
+        {{"vertex", p.source_vertex}, {"method", to_string(p.source_method)}, {"descriptor_error", p.source_error}});
   }
   j["source"] = {{"reference_vertex", r.poses[o.reference].source_vertex}, {"per_pose", src}};
   if (!r.source_choice.empty()) j["source"]["automatic"] = r.source_choice;
@@ -100,7 +100,7 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
             {"optimise", r.timings.optimise},     {"total", r.timings.total}};
   for (const auto& [name, s] : extra_timings) t[name] = s;
   j["timings"] = t;
-  j["solver"] = {{"refined", o.refine},
+  j["solver"] = {{"refined", o.refine.enabled},
                  {"initial_cost", r.fit.initial_cost},
                  {"final_cost", r.fit.final_cost},
                  {"iterations", r.fit.iterations},
@@ -108,44 +108,44 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                  {"message", r.fit.solver_message},
                  {"bone_length_spread", r.bone_length_spread}};
   j["options"] = {{"levels", o.reeb.num_levels},
-                  {"min_persistence", o.harmonic.min_persistence},
-                  {"cluster_radius", o.harmonic.cluster_radius},
-                  {"symmetry_tolerance", o.harmonic.symmetry_tolerance},
-                  {"constraint_radius", o.harmonic.constraint_radius},
-                  {"constraint_max_edge", o.harmonic.constraint_max_edge},
-                  {"curvature_window", o.curvature_window},
-                  {"curvature_outlier_poses", o.curvature_outlier_poses},
+                  {"min_persistence", o.constraints.harmonic.min_persistence},
+                  {"cluster_radius", o.constraints.harmonic.cluster_radius},
+                  {"symmetry_tolerance", o.constraints.harmonic.symmetry_tolerance},
+                  {"constraint_radius", o.constraints.harmonic.constraint_radius},
+                  {"constraint_max_edge", o.constraints.harmonic.constraint_max_edge},
+                  {"curvature_window", o.correspondence.curvature_window},
+                  {"curvature_outlier_poses", o.score.curvature_outlier_poses},
                   {"curvature_change",
-                   o.curvature_change == ExtractOptions::CurvatureChange::mean ? "mean" : "largest"},
-                  {"curvature_smoothing", o.curvature_smoothing},
-                  {"smoothing", o.smoothing},
-                  {"end_margin", o.end_margin},
-                  {"end_margin_taper", o.end_margin_taper},
-                  {"pointed_tip_ratio", o.pointed_tip_ratio},
-                  {"suppression", o.suppression},
-                  {"joint_threshold", o.joint_threshold},
-                  {"articulation_window", o.articulation_window},
-                  {"articulation_tip_window", o.articulation_tip_window},
-                  {"articulation_scale_degrees", o.articulation_scale_degrees},
-                  {"joint_kink_reach", o.joint_kink_reach},
-                  {"joint_chain_reach", o.joint_chain_reach},
-                  {"bone_exit_radii", o.bone_exit_radii},
-                  {"bone_exit_split_radii", o.bone_exit_split_radii},
-                  {"bone_exit_bend_range_degrees", o.bone_exit_bend_range_degrees},
-                  {"rigid_bend_degrees", o.rigid_bend_degrees},
-                  {"plateau_fraction", o.plateau_fraction},
-                  {"angle_threshold_degrees", o.angle_threshold_degrees},
-                  {"mirror_tolerance", o.mirror_tolerance},
-                  {"twin_groups", o.twin_groups},
-                  {"twin_distance_tolerance", o.twin_distance_tolerance},
-                  {"limb_sections", o.limb_sections},
-                  {"limb_section_step", o.limb_section_step},
-                  {"limb_saddle_offset", o.limb_saddle_offset},
-                  {"limb_growth", o.limb_growth},
-                  {"junction_merge", o.junction_merge},
-                  {"junction_reach", o.junction_reach},
-                  {"lambda", o.fit.lambda},
-                  {"max_extremity_mismatch", o.max_extremity_mismatch}};
+                   o.score.curvature_change == CurvatureChange::mean ? "mean" : "largest"},
+                  {"curvature_smoothing", o.score.curvature_smoothing},
+                  {"smoothing", o.score.smoothing},
+                  {"end_margin", o.score.end_margin},
+                  {"end_margin_taper", o.score.end_margin_taper},
+                  {"pointed_tip_ratio", o.score.pointed_tip_ratio},
+                  {"suppression", o.detection.suppression},
+                  {"joint_threshold", o.detection.threshold},
+                  {"articulation_window", o.score.articulation_window},
+                  {"articulation_tip_window", o.score.articulation_tip_window},
+                  {"articulation_scale_degrees", o.score.articulation_scale_degrees},
+                  {"joint_kink_reach", o.placement.kink_reach},
+                  {"joint_chain_reach", o.placement.chain_reach},
+                  {"bone_exit_radii", o.placement.bone_exit_radii},
+                  {"bone_exit_split_radii", o.placement.bone_exit_split_radii},
+                  {"bone_exit_bend_range_degrees", o.placement.bone_exit_bend_range_degrees},
+                  {"rigid_bend_degrees", o.placement.rigid_bend_degrees},
+                  {"plateau_fraction", o.placement.plateau_fraction},
+                  {"angle_threshold_degrees", o.topology.angle_threshold_degrees},
+                  {"mirror_tolerance", o.constraints.mirror_tolerance},
+                  {"twin_groups", o.constraints.twin_groups},
+                  {"twin_distance_tolerance", o.constraints.twin_distance_tolerance},
+                  {"limb_sections", o.correspondence.limb_sections},
+                  {"limb_section_step", o.correspondence.limb_section_step},
+                  {"limb_saddle_offset", o.correspondence.limb_saddle_offset},
+                  {"limb_growth", o.correspondence.limb_growth},
+                  {"junction_merge", o.topology.junction_merge},
+                  {"junction_reach", o.topology.junction_reach},
+                  {"lambda", o.refine.fit.lambda},
+                  {"max_extremity_mismatch", o.constraints.max_extremity_mismatch}};
   std::ofstream out(path);
   if (!out) throw IoError(path + ": cannot open for writing");
   out << j.dump(1) << "\n";

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -113,7 +114,7 @@ std::vector<double> smooth(const std::vector<double>& D, const std::vector<doubl
 
 // A joint under construction: its position along its branch and per pose.
 struct JointSpec {
-  std::string kind;
+  JointKind kind = JointKind::joint;
   int branch = -1;
   int t = -1;               // index into the branch's correspondences (-1: none, e.g. a junction)
   int parent = -1;          // index into the spec list
@@ -159,53 +160,14 @@ Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector
 
 }  // namespace
 
-bool ExtractOptions::is_valid(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
-  std::string sub;
-  if (!harmonic.is_valid(&sub)) return fail("harmonic: " + sub);
-  if (!map_source.is_valid(&sub)) return fail("map_source: " + sub);
-  if (!reeb.is_valid(&sub)) return fail("reeb: " + sub);
-  if (!fit.is_valid(&sub)) return fail("fit: " + sub);
-  if (reference < 0) return fail("reference must be >= 0");
-  if (!(max_extremity_mismatch > 0.0)) return fail("max_extremity_mismatch must be > 0");
-  if (curvature_window < 0 || !(smoothing >= 0.0) || !(end_margin >= 0.0) || !(suppression > 0.0))
-    return fail("curvature_window, smoothing, end_margin must be >= 0 and suppression > 0");
-  if (!(end_margin_taper >= 0.0 && end_margin_taper <= end_margin))
-    return fail("end_margin_taper must be in [0, end_margin]");
-  if (!(pointed_tip_ratio >= 0.0 && std::isfinite(pointed_tip_ratio)))
-    return fail("pointed_tip_ratio must be finite and >= 0");
-  if (curvature_outlier_poses < 0) return fail("curvature_outlier_poses must be >= 0");
-  if (!(curvature_smoothing >= 0.0 && std::isfinite(curvature_smoothing)))
-    return fail("curvature_smoothing must be finite and >= 0");
-  if (!(joint_threshold >= 0.0)) return fail("joint_threshold must be >= 0");
-  if (!(articulation_window > 0.0) || !(articulation_scale_degrees > 0.0))
-    return fail("articulation_window and articulation_scale_degrees must be > 0");
-  if (!(articulation_tip_window > 0.0 && articulation_tip_window <= 1.0))
-    return fail("articulation_tip_window must be in (0, 1]");
-  if (!(mirror_tolerance >= 0.0)) return fail("mirror_tolerance must be >= 0");
-  if (!(twin_distance_tolerance >= 0.0 && std::isfinite(twin_distance_tolerance)))
-    return fail("twin_distance_tolerance must be finite and >= 0");
-  if (!(limb_section_step > 0.0 && limb_section_step < 0.1) || !(limb_growth >= 0.0))
-    return fail("limb_section_step must be in (0, 0.1) and limb_growth >= 0");
-  if (!(limb_saddle_offset >= 0.0 && limb_saddle_offset <= 20.0))
-    return fail("limb_saddle_offset must be in [0, 20] level spacings");
-  if (!(junction_merge >= 0.0)) return fail("junction_merge must be >= 0");
-  if (!(junction_reach >= 0.0)) return fail("junction_reach must be >= 0");
-  if (!(joint_kink_reach >= 0.0) || !(joint_chain_reach >= 0.0))
-    return fail("joint_kink_reach and joint_chain_reach must be >= 0");
-  if (!(bone_exit_radii >= 0.0 && std::isfinite(bone_exit_radii)) || !(bone_exit_split_radii >= 0.0) ||
-      !(bone_exit_bend_range_degrees >= 0.0 && bone_exit_bend_range_degrees <= 180.0))
-    return fail("bone_exit_radii must be finite and >= 0, bone_exit_split_radii >= 0, bone_exit_bend_range_degrees "
-                "in [0, 180]");
-  if (!(rigid_bend_degrees >= 0.0 && rigid_bend_degrees <= 180.0))
-    return fail("rigid_bend_degrees must be in [0, 180]");
-  if (!(plateau_fraction >= 0.0 && plateau_fraction < 1.0)) return fail("plateau_fraction must be in [0, 1)");
-  if (!(angle_threshold_degrees > 0.0 && angle_threshold_degrees <= 180.0))
-    return fail("angle_threshold_degrees must be in (0, 180]");
-  return true;
+const char* to_string(JointKind kind) {
+  switch (kind) {
+    case JointKind::root: return "root";
+    case JointKind::junction: return "junction";
+    case JointKind::joint: return "joint";
+    case JointKind::tip: return "tip";
+  }
+  return "unknown";
 }
 
 ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex, const ExtractOptions& options,
@@ -232,29 +194,29 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   std::vector<PoseGeometry> geo(N);
   std::vector<bool> shares_connectivity(N, false);
   for (int k = 0; k < N; ++k) shares_connectivity[k] = k != R && same_connectivity(ref_mesh, *poses[k]);
-  parallel_for(N, options.threads, [&](int k) { geo[k] = pose_geometry(*poses[k], options.harmonic.geodesic); });
+  parallel_for(N, options.threads, [&](int k) { geo[k] = pose_geometry(*poses[k], options.constraints.harmonic.geodesic); });
   reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
 
   // 1. Source on every pose (chosen on the reference first when not given).
   t0 = Clock::now();
-  if (!options.pose_sources.empty() && static_cast<int>(options.pose_sources.size()) != N)
+  if (!options.source.pose_sources.empty() && static_cast<int>(options.source.pose_sources.size()) != N)
     throw InvalidInput("pose_sources needs one entry per pose (" + std::to_string(N) + "), got " +
-                       std::to_string(options.pose_sources.size()));
-  for (int k = 0; k < static_cast<int>(options.pose_sources.size()); ++k) {
-    const int v = options.pose_sources[k];
+                       std::to_string(options.source.pose_sources.size()));
+  for (int k = 0; k < static_cast<int>(options.source.pose_sources.size()); ++k) {
+    const int v = options.source.pose_sources[k];
     if (v < -1 || v >= poses[k]->num_vertices())
       throw InvalidInput(pose_name(k) + ": explicit source vertex " + std::to_string(v) + " is out of range");
   }
   // The reference's entry of pose_sources is its source when none is given otherwise.
-  if (!options.pose_sources.empty() && options.pose_sources[R] >= 0) {
-    if (source_vertex >= 0 && source_vertex != options.pose_sources[R])
+  if (!options.source.pose_sources.empty() && options.source.pose_sources[R] >= 0) {
+    if (source_vertex >= 0 && source_vertex != options.source.pose_sources[R])
       throw InvalidInput("the reference pose's source is given twice: vertex " + std::to_string(source_vertex) +
-                         " and, in pose_sources, vertex " + std::to_string(options.pose_sources[R]));
-    source_vertex = options.pose_sources[R];
+                         " and, in pose_sources, vertex " + std::to_string(options.source.pose_sources[R]));
+    source_vertex = options.source.pose_sources[R];
   }
   if (source_vertex < 0) {
-    const AutoSource a = choose_source(geo[R], options.map_source);
+    const AutoSource a = choose_source(geo[R], options.source.map);
     source_vertex = a.vertex;
     res.source_choice = a.reason;
     reporter.info("no source given: chose vertex " + std::to_string(a.vertex) + ": " + a.reason);
@@ -262,17 +224,17 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   if (ref_mesh.vertex_component()[source_vertex] != geo[R].component)
     reporter.warn("the source vertex is not on the reference's largest component");
 
-  const SourceMapper mapper(geo[R], source_vertex, options.map_source);
+  const SourceMapper mapper(geo[R], source_vertex, options.source.map);
   parallel_for(N, options.threads, [&](int k) {
     PoseReport& pr = res.poses[k];
-    if (k != R && !options.pose_sources.empty() && options.pose_sources[k] >= 0) {
-      pr.source_vertex = options.pose_sources[k];
-      pr.source_method = "given";
+    if (k != R && !options.source.pose_sources.empty() && options.source.pose_sources[k] >= 0) {
+      pr.source_vertex = options.source.pose_sources[k];
+      pr.source_method = SourceMethod::given;
       return;
     }
     if (k == R) {
       pr.source_vertex = source_vertex;
-      pr.source_method = res.source_choice.empty() ? "given" : "automatic";
+      pr.source_method = res.source_choice.empty() ? SourceMethod::given : SourceMethod::automatic;
       return;
     }
     const SourceMatch m = mapper.map(geo[k]);
@@ -286,20 +248,20 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // 2-3. The reference's constraints, matched on every pose; harmonic function per pose.
   t0 = Clock::now();
   {
-    const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.harmonic);
+    const Eigen::VectorXd p = poisson_field(ref_mesh, geo[R].ops, source_vertex, options.constraints.harmonic);
     res.constraints = find_extremities(ref_mesh, geo[R].ops, p, source_vertex,
-                                       geo[R].geodesic->distance({source_vertex}), options.harmonic);
+                                       geo[R].geodesic->distance({source_vertex}), options.constraints.harmonic);
   }
   if (res.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
   // The extremities' distance fields on the reference: the twin grouping's descriptors, then the matching's.
   std::vector<Eigen::VectorXd> extremity_fields;
-  if (options.twin_groups) {
+  if (options.constraints.twin_groups) {
     std::vector<Eigen::VectorXd> descriptors;
     for (const auto& e : res.constraints) {
       extremity_fields.push_back(geo[R].geodesic->distance({e.vertex}));
-      descriptors.push_back(distance_quantiles(geo[R], extremity_fields.back(), options.map_source.quantiles));
+      descriptors.push_back(distance_quantiles(geo[R], extremity_fields.back(), options.source.map.quantiles));
     }
-    group_mirror_twins(res.constraints, descriptors, options.mirror_tolerance, options.twin_distance_tolerance);
+    group_mirror_twins(res.constraints, descriptors, options.constraints.mirror_tolerance, options.constraints.twin_distance_tolerance);
   }
   {
     int groups = 0;
@@ -310,8 +272,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // The reference side of the extremity matching (distances and descriptors from each extremity), once; also
   // used below to tell mirror twins.
   const ReferenceExtremities ref_ext =
-      reference_extremities(geo[R], source_vertex, res.constraints, options.map_source.quantiles,
-                            options.mirror_tolerance, std::move(extremity_fields));
+      reference_extremities(geo[R], source_vertex, res.constraints, options.source.map.quantiles,
+                            options.constraints.mirror_tolerance, std::move(extremity_fields));
   // The matching's distance fields are kept for the limb sections (stage 5b). A pose sharing the reference's
   // connectivity takes its source and extremities by index (vertex i is the same point) but its distances from
   // its own surface, as a pose of its own triangulation does: the fast path must give the general path's answer.
@@ -330,7 +292,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   std::vector<int> swaps(N, 0), separated(N, 0), moved_source(N, -1), rematched_source(N, -1);
   // The second mapping below, for a pose whose extremities do not match from its mapped source: one mapper for
   // every such pose, whose reference side is computed on first use only.
-  MapSourceOptions remap_options = options.map_source;
+  MapSourceOptions remap_options = options.source.map;
   remap_options.farthest_samples = remap_options.retry_samples;
   const SourceMapper remapper(geo[R], source_vertex, remap_options);
   parallel_for(N, options.threads, [&](int k) {
@@ -347,8 +309,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       matched[k].from_source = geo[k].geodesic->distance({pr.source_vertex});
     } else {
       try {
-        matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
-                                       options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+        matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.constraints.harmonic,
+                                       options.constraints.max_extremity_mismatch, pose_name(k), options.source.map.quantiles);
       } catch (const InvalidInput& failure) {
         // The matching also tests a mapped source: from a source in the wrong place no extremity's distance fits.
         // The source is then mapped again from tips found with retry_samples farthest-point samples (as
@@ -358,11 +320,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         // mapped again, the source is 0.013 from the nose (error 0.082, largest mismatch 0.26). Each pose tip
         // as the source, refined by shape, was tried too: the extremities matched from every one of six tips
         // (largest mismatch 0.19-0.41), the tail's and a hoof's best, so the matching alone cannot choose a source.
-        if (pr.source_method != "descriptor") throw;
+        if (pr.source_method != SourceMethod::descriptor || !options.source.retry) throw;
         const SourceMatch remapped = remapper.map(geo[k]);
         try {
-          matched[k] = match_extremities(ref_ext, geo[k], remapped.vertex, options.harmonic,
-                                         options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+          matched[k] = match_extremities(ref_ext, geo[k], remapped.vertex, options.constraints.harmonic,
+                                         options.constraints.max_extremity_mismatch, pose_name(k), options.source.map.quantiles);
         } catch (const InvalidInput&) {
           throw InvalidInput(std::string(failure.what()) + "; its source (vertex " + std::to_string(pr.source_vertex) +
                              ", mapped with descriptor error " + std::to_string(pr.source_error) +
@@ -373,7 +335,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         pr.source_vertex = remapped.vertex;
         pr.source_error = remapped.descriptor_error;
       }
-      if (pr.source_method == "descriptor") {
+      if (pr.source_method == SourceMethod::descriptor) {
         // The mapped source may sit at its twin place on the symmetry plane (the back of a round head): its reading
         // of the matched mirror pairs tells (correct_source_side.h).
         const SourceSide side = correct_source_side(ref_ext, geo[k], pr.source_vertex, matched[k], [&](int v) {
@@ -382,11 +344,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         if (side.moved) {
           moved_source[k] = pr.source_vertex;
           pr.source_vertex = side.vertex;
-          pr.source_method = "descriptor, other side";
-          matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.harmonic,
-                                         options.max_extremity_mismatch, pose_name(k), options.map_source.quantiles);
+          pr.source_method = SourceMethod::descriptor_other_side;
+          matched[k] = match_extremities(ref_ext, geo[k], pr.source_vertex, options.constraints.harmonic,
+                                         options.constraints.max_extremity_mismatch, pose_name(k), options.source.map.quantiles);
         }
-        if (rematched_source[k] >= 0 && !side.moved) pr.source_method = "descriptor, mapped again";
+        if (rematched_source[k] >= 0 && !side.moved) pr.source_method = SourceMethod::descriptor_mapped_again;
       }
       pr.extremity_vertices = matched[k].vertices;
       pr.extremity_mismatch = matched[k].max_mismatch;
@@ -395,14 +357,14 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
     std::vector<Extremity> cons = res.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pr.extremity_vertices[i];
-    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.harmonic,
+    res.f[k] = harmonic_function(m, geo[k].ops.L, pr.source_vertex, cons, options.constraints.harmonic,
                                  &geo[k].ops.elimination_order);
   });
   for (int k = 0; k < N; ++k) {
     if (rematched_source[k] >= 0)
       reporter.warn(pose_name(k) + ": the extremities did not match from the mapped source (vertex " +
                     std::to_string(rematched_source[k]) + "); mapped again from the tips of " +
-                    std::to_string(options.map_source.retry_samples) + " samples, they match from vertex " +
+                    std::to_string(options.source.map.retry_samples) + " samples, they match from vertex " +
                     std::to_string(res.poses[k].source_vertex) + " (largest mismatch " +
                     std::to_string(res.poses[k].extremity_mismatch) + "); check it, or give it with --pose-sources");
     if (moved_source[k] >= 0)
@@ -426,7 +388,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   // The mean curvature that D compares (∫H dl over each isocurve), smoothed at curvature_smoothing x sqrt(area).
   std::vector<Eigen::VectorXd> smoothed_H(N);
   parallel_for(N, options.threads, [&](int k) {
-    const double scale = options.curvature_smoothing * std::sqrt(geo[k].area);
+    const double scale = options.score.curvature_smoothing * std::sqrt(geo[k].area);
     smoothed_H[k] = heat_smooth(geo[k].ops.L, geo[k].ops.vertex_area, geo[k].ops.mean_curvature, scale * scale,
                                 &geo[k].ops.elimination_order);
   });
@@ -479,7 +441,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       for (int k = 0; k < N && complete; ++k) {
         if (k == R) continue;
         double best = std::numeric_limits<double>::infinity();
-        for (int w = -options.curvature_window; w <= options.curvature_window; ++w) {
+        for (int w = -options.correspondence.curvature_window; w <= options.correspondence.curvature_window; ++w) {
           auto it = un[k].find(u + w);
           if (it == un[k].end()) continue;
           // Prefer the same level; move only when ∫K dl matches clearly better.
@@ -513,7 +475,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           const double err = (a - d).norm() / std::max(d.norm(), 1e-300);
           reporter.debug("mirror test: branches " + std::to_string(b) + " and " + std::to_string(f) +
                          ": descriptor difference " + std::to_string(err));
-          if (cls < 0 && err < options.mirror_tolerance) cls = sym_class[f];
+          if (cls < 0 && err < options.constraints.mirror_tolerance) cls = sym_class[f];
         }
         if (cls < 0) cls = c++, firsts.push_back(b);
         sym_class[b] = cls;
@@ -529,8 +491,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   std::vector<std::vector<std::vector<Isocurve>>> sections(NB);  // [branch][pose][j]; corr points into it
   std::vector<bool> limb(NB, false);                               // the branch uses limb sections
   std::vector<Eigen::Vector3d> source_cap;                         // per pose, or empty
-  if (options.limb_sections) {
-    const double step = options.limb_section_step * std::sqrt(geo[R].area);
+  if (options.correspondence.limb_sections) {
+    const double step = options.correspondence.limb_section_step * std::sqrt(geo[R].area);
     std::vector<int> limbs;
     for (int b = 0; b < NB; ++b)
       if (keep[b].size() == 1 && trees[R].branches[b].parent >= 0) limbs.push_back(b);
@@ -546,10 +508,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (from < 0) return std::numeric_limits<double>::quiet_NaN();
       const Eigen::VectorXd& d = extremity_distance(k, keep[from][0]);
       const Isocurve& first = *corr[from][0].curve[k];
-      if (options.limb_saddle_offset > 0.0) {
+      if (options.correspondence.limb_saddle_offset > 0.0) {
         const ReebGraph& g = res.reeb[k];
         const double value = g.nodes[trees[k].branches[from].nodes.front()].value +
-                             options.limb_saddle_offset * (g.max_value - g.min_value) / options.reeb.num_levels;
+                             options.correspondence.limb_saddle_offset * (g.max_value - g.min_value) / options.reeb.num_levels;
         const std::vector<Isocurve> loops = level_set(*poses[k], res.f[k], value);
         const Isocurve* loop = nullptr;  // the limb's: nearest its first isocurve
         for (const Isocurve& c : loops)
@@ -587,10 +549,10 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           lengths[b][k].push_back(c.length);
       // A cap is about a local radius deep; 0.1 sqrt(area) bounds the search.
       source_sections[k] = limb_sections(*poses[k], source_distance(k), step,
-                                         static_cast<int>(0.1 / options.limb_section_step));
+                                         static_cast<int>(0.1 / options.correspondence.limb_section_step));
     });
     std::vector<std::vector<int>> ends(NB);
-    for (int b : limbs) ends[b] = limb_section_ends(lengths[b], std::vector<int>(N, at_saddle[b]), options.limb_growth);
+    for (int b : limbs) ends[b] = limb_section_ends(lengths[b], std::vector<int>(N, at_saddle[b]), options.correspondence.limb_growth);
     lengths.clear();
     parallel_for(N, options.threads, [&](int k) {
       for (int b : limbs)
@@ -645,19 +607,19 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       for (int k = 0; k < N; ++k)
         if (k != R) change.push_back(std::abs(mean_H(*corr[b][t].curve[k]) - h0));
       if (change.empty()) continue;
-      if (options.curvature_change == ExtractOptions::CurvatureChange::mean) {
+      if (options.score.curvature_change == CurvatureChange::mean) {
         D[t] = std::accumulate(change.begin(), change.end(), 0.0) / static_cast<double>(change.size());
       } else {
         std::sort(change.rbegin(), change.rend());
-        D[t] = change[std::min(options.curvature_outlier_poses, std::max(0, static_cast<int>(change.size()) - 2))];
+        D[t] = change[std::min(options.score.curvature_outlier_poses, std::max(0, static_cast<int>(change.size()) - 2))];
       }
     }
     // Articulation change at t: windows of articulation_window local radii before and after t; on a limb, the
     // window after t (towards the tip) may be as short as articulation_tip_window of that.
     auto centre = [&](int k, int u) { return corr[b][u].curve[k]->center; };
-    const double after_fraction = limb[b] ? options.articulation_tip_window : 1.0;
+    const double after_fraction = limb[b] ? options.score.articulation_tip_window : 1.0;
     for (int t = 0; t < T; ++t) {
-      const double w = options.articulation_window * radius[t];
+      const double w = options.score.articulation_window * radius[t];
       int lo = t, hi = t;
       while (lo > 0 && arc[b][t] - arc[b][lo] < w) --lo;
       while (hi < T - 1 && arc[b][hi] - arc[b][t] < w) ++hi;
@@ -672,17 +634,18 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
         A[t] = std::max(A[t], std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
       }
     }
-    Dsm[b] = smooth(D, arc[b], options.smoothing);
-    Asm[b] = smooth(A, arc[b], options.smoothing);
+    Dsm[b] = smooth(D, arc[b], options.score.smoothing);
+    Asm[b] = smooth(A, arc[b], options.score.smoothing);
     for (double d : Dsm[b]) Dmax = std::max(Dmax, d);
     // Margins in local radii from each end, their edge tapered; a limb's last section is its tip.
-    margin[b] = end_margins(arc[b], radius, options.end_margin, options.end_margin_taper,
-                            limb[b] ? options.pointed_tip_ratio : 0.0);
+    margin[b] = end_margins(arc[b], radius, options.score.end_margin, options.score.end_margin_taper,
+                            limb[b] ? options.score.pointed_tip_ratio : 0.0);
   }
   for (int b = 0; b < NB; ++b) {
     score[b].resize(corr[b].size());
     for (size_t t = 0; t < corr[b].size(); ++t)
-      score[b][t] = margin[b][t] * ((Dmax > 0.0 ? Dsm[b][t] / Dmax : 0.0) + Asm[b][t] / options.articulation_scale_degrees);
+      score[b][t] = margin[b][t] * ((Dmax > 0.0 ? Dsm[b][t] / Dmax : 0.0) +
+                                    options.score.articulation_weight * Asm[b][t] / options.score.articulation_scale_degrees);
   }
   res.branch_profile.resize(NB);
   for (int b = 0; b < NB; ++b)
@@ -723,11 +686,11 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (count[u] == static_cast<int>(members.size()))
         us.push_back(u), seq.push_back(d), sv.push_back(arc_of[u]), al.push_back(ok[u] == count[u]);
     std::string found;
-    std::vector<int> maxima = local_maxima(seq, sv, al, options.suppression, options.joint_threshold);
+    std::vector<int> maxima = local_maxima(seq, sv, al, options.detection.suppression, options.detection.threshold);
     // On a branch cut by isocurves of f (a head's, a body's) each maximum moves to the centre of its plateau
     // (plateau_centres.h): a neck's broad bump peaks at another place on each triangulation.
-    if (!limb[b] && options.plateau_fraction > 0.0 && !maxima.empty()) {
-      const std::vector<int> centres = plateau_centres(maxima, seq, sv, al, options.plateau_fraction);
+    if (!limb[b] && options.placement.plateau_fraction > 0.0 && !maxima.empty()) {
+      const std::vector<int> centres = plateau_centres(maxima, seq, sv, al, options.placement.plateau_fraction);
       for (size_t i = 0; i < maxima.size(); ++i)
         if (centres[i] != maxima[i])
           reporter.debug("branch " + std::to_string(b) + ": the score's maximum at uniform level " +
@@ -743,17 +706,17 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
           for (int u : us) path.push_back(corr[members[i]][t_of[i].at(u)].curve[k]->center);
           paths.push_back(std::move(path));
         }
-    if ((options.joint_kink_reach > 0.0 || options.joint_chain_reach > 0.0) && !maxima.empty()) {
-      maxima = place_at_kinks(maxima, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
+    if ((options.placement.kink_reach > 0.0 || options.placement.chain_reach > 0.0) && !maxima.empty()) {
+      maxima = place_at_kinks(maxima, sv, al, options.placement.kink_reach, options.placement.chain_reach, paths);
       // Bones that leave the limb in some pose get a joint between them, and the chain is placed again
       // (worst_exiting_bone.h): a peak hidden by a higher one's flank on one triangulation.
-      if (options.bone_exit_radii > 0.0) {
+      if (options.placement.bone_exit_radii > 0.0) {
         std::vector<double> radius;  // of the first member's isocurves on the reference, at us
         for (int u : us) radius.push_back(corr[members[0]][t_of[0].at(u)].curve[R]->length / (2.0 * M_PI));
         for (int added = 0; added < kMaxBoneSplits; ++added) {
           const std::optional<ExitingBone> exit = worst_exiting_bone(
-              maxima, radius, al, paths, N, options.bone_exit_radii, options.bone_exit_bend_range_degrees,
-              options.bone_exit_split_radii);
+              maxima, radius, al, paths, N, options.placement.bone_exit_radii, options.placement.bone_exit_bend_range_degrees,
+              options.placement.bone_exit_split_radii);
           if (!exit) break;
           reporter.debug("branch " + std::to_string(b) + ": the bone over uniform levels " +
                          std::to_string(us[exit->from]) + "-" + std::to_string(us[exit->to]) + " leaves the limb by " +
@@ -762,18 +725,18 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
                          std::to_string(exit->bend_range) + " degrees)");
           std::vector<int> seeds = maxima;
           seeds.insert(std::upper_bound(seeds.begin(), seeds.end(), exit->split), exit->split);
-          maxima = place_at_kinks(seeds, sv, al, options.joint_kink_reach, options.joint_chain_reach, paths);
+          maxima = place_at_kinks(seeds, sv, al, options.placement.kink_reach, options.placement.chain_reach, paths);
         }
       }
     }
     // A limb's joints where it does not bend over the poses (drop_rigid_joints.h): a horn's.
-    if (limb[b] && options.rigid_bend_degrees > 0.0 && !maxima.empty()) {
-      RigidJointDrop drop = drop_rigid_joints(maxima, paths, N, options.rigid_bend_degrees);
+    if (limb[b] && options.placement.rigid_bend_degrees > 0.0 && !maxima.empty()) {
+      RigidJointDrop drop = drop_rigid_joints(maxima, paths, N, options.placement.rigid_bend_degrees);
       for (size_t i = 0; i < drop.dropped.size(); ++i)
         reporter.debug("branch " + std::to_string(b) + ": no joint at uniform level " +
                        std::to_string(us[drop.dropped[i]]) + ": the limb's bend there varies by " +
                        std::to_string(drop.bend_changes[i]) + " degrees over the poses, under " +
-                       std::to_string(options.rigid_bend_degrees));
+                       std::to_string(options.placement.rigid_bend_degrees));
       maxima = std::move(drop.kept);
     }
     for (int t : maxima) {
@@ -782,7 +745,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     }
     reporter.debug("branch " + std::to_string(b) + " (" + std::to_string(members.size()) +
                    " symmetric): D maxima at uniform levels" + found);
-    if (options.branch_root_joints && trees[R].branches[b].parent >= 0)
+    if (options.topology.branch_root_joints && trees[R].branches[b].parent >= 0)
       for (int m : members)
         if (!corr[m].empty() && is_leaf[m])
           candidates[m].insert(candidates[m].begin(), corr[m][0].uniform_index);
@@ -821,7 +784,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     branch_length[b] = lengths[N / 2];
     const double length = above + branch_length[b];
     const double radius = corr[from].back().curve[R]->length / (2.0 * M_PI);
-    collapsed[b] = length < options.junction_merge * radius;
+    collapsed[b] = length < options.topology.junction_merge * radius;
     if (collapsed[b])
       reporter.debug("branch " + std::to_string(b) + " collapsed: its junctions are " + std::to_string(length) +
                      " apart, body radius " + std::to_string(radius));
@@ -858,7 +821,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     int parent;
     if (trees[R].branches[b].parent < 0) {
       JointSpec root;
-      root.kind = "root";
+      root.kind = JointKind::root;
       root.branch = b;
       root.t = 0;
       root.position = corr[b].empty() ? key_positions(false) : centre_at(b, 0);
@@ -878,14 +841,14 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       while (t < T && corr[b][t].uniform_index != u) ++t;
       if (t >= T || (leaf && t >= T - 1)) continue;
       JointSpec j;
-      j.kind = "joint";
+      j.kind = JointKind::joint;
       j.branch = b;
       j.t = t;
       j.parent = parent;
       j.position = centre_at(b, t);
       j.isovalue = corr[b][t].value;
       j.group = sym_class[b] >= 0 ? sym_class[b] * (4 * kLimbSectionIndex) + u : -1;
-      j.branch_root = t == 0 && trees[R].branches[b].parent >= 0 && options.branch_root_joints;
+      j.branch_root = t == 0 && trees[R].branches[b].parent >= 0 && options.topology.branch_root_joints;
       spec.push_back(j);
       parent = static_cast<int>(spec.size()) - 1;
     }
@@ -893,13 +856,13 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     end.branch = b;
     end.parent = parent;
     if (leaf) {
-      end.kind = "tip";
+      end.kind = JointKind::tip;
       end.t = std::max(0, T - 1);
       end.position = T > 0 ? centre_at(b, T - 1) : key_positions(true);
       end.isovalue = T > 0 ? corr[b][T - 1].value
                            : res.reeb[R].nodes[trees[R].branches[b].nodes.back()].value;
     } else {
-      end.kind = "junction";
+      end.kind = JointKind::junction;
       end.t = T;  // beyond the last isocurve of the branch
       end.position.resize(N);
       for (int k = 0; k < N; ++k) end.position[k] = node_position(res.reeb[k], trees[k].branches[b].nodes.back());
@@ -931,7 +894,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     return a;
   };
   for (auto& js : spec) {
-    if (js.kind != "junction") continue;
+    if (js.kind != JointKind::junction) continue;
     const int b = js.branch;
     for (int k = 0; k < N; ++k) {
       std::vector<Axis> axes{stretch_axis(b, k, true)};
@@ -941,7 +904,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       // trusted only within junction_reach body radii of the junction's Reeb node.
       const Eigen::Vector3d prior = js.position[k];
       const Eigen::Vector3d step = meeting_point(axes, prior, 0.1) - prior;
-      const double reach = options.junction_reach * (axes[0].valid ? axes[0].radius : 0.0);
+      const double reach = options.topology.junction_reach * (axes[0].valid ? axes[0].radius : 0.0);
       js.position[k] = prior + (step.norm() > reach ? step * (reach / step.norm()) : step);
     }
   }
@@ -977,7 +940,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       if (!spec[j].removed && spec[j].parent >= 0) ++children[spec[j].parent], child_of[spec[j].parent] = static_cast<int>(j);
     std::map<int, double> group_angle;  // per group (or single joint, as -1 - index): most bent member
     for (size_t j = 0; j < spec.size(); ++j) {
-      if (spec[j].removed || spec[j].kind != "joint" || children[j] != 1) continue;
+      if (spec[j].removed || spec[j].kind != JointKind::joint || children[j] != 1) continue;
       double smallest = 180.0;
       for (int k = 0; k < N; ++k)
         smallest = std::min(smallest, bone_angle_degrees(spec[spec[j].parent].position[k], spec[j].position[k],
@@ -987,13 +950,13 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       group_angle[g] = it == group_angle.end() ? smallest : std::min(it->second, smallest);
     }
     int worst = 0;
-    double worst_angle = options.angle_threshold_degrees;
+    double worst_angle = options.topology.angle_threshold_degrees;
     bool any = false;
     for (const auto& [g, a] : group_angle)
       if (a > worst_angle) worst_angle = a, worst = g, any = true;
     if (!any) break;
     for (size_t j = 0; j < spec.size(); ++j) {
-      if (spec[j].removed || spec[j].kind != "joint") continue;
+      if (spec[j].removed || spec[j].kind != JointKind::joint) continue;
       const int g = spec[j].group >= 0 ? spec[j].group : -1 - static_cast<int>(j);
       if (g != worst) continue;
       reporter.debug("angle filter: dropped the joint at isovalue " + std::to_string(spec[j].isovalue) +
@@ -1010,7 +973,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   for (size_t j = 0; j < spec.size(); ++j)
     if (!spec[j].removed) new_index[j] = static_cast<int>(res.joints.size()), res.joints.push_back({});
   res.initial_positions.assign(N, Eigen::MatrixX3d(res.joints.size(), 3));
-  std::map<std::string, int> counter;
+  std::map<JointKind, int> counter;
   for (size_t j = 0; j < spec.size(); ++j) {
     if (spec[j].removed) continue;
     ExtractedJoint& J = res.joints[new_index[j]];
@@ -1018,7 +981,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     J.branch = spec[j].branch;
     J.parent = spec[j].parent >= 0 ? new_index[spec[j].parent] : -1;
     J.isovalue = spec[j].isovalue;
-    J.name = J.kind == "root" ? "root" : J.kind + "_" + std::to_string(counter[J.kind]++);
+    J.name = J.kind == JointKind::root ? "root" : std::string(to_string(J.kind)) + "_" + std::to_string(counter[J.kind]++);
     for (int k = 0; k < N; ++k) res.initial_positions[k].row(new_index[j]) = spec[j].position[k].transpose();
   }
   res.timings.joints = seconds_since(t0);
@@ -1032,7 +995,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
     // Joints along b in order, with their position index t.
     std::vector<std::pair<int, int>> chain;  // (t, final joint index)
     for (size_t j = 0; j < spec.size(); ++j)
-      if (!spec[j].removed && spec[j].branch == b && spec[j].kind != "root") chain.emplace_back(spec[j].t, new_index[j]);
+      if (!spec[j].removed && spec[j].branch == b && spec[j].kind != JointKind::root) chain.emplace_back(spec[j].t, new_index[j]);
     std::sort(chain.begin(), chain.end());
     for (size_t t = 0; t < corr[b].size(); ++t) {
       int bone = -1;
@@ -1049,12 +1012,14 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
       // Measured over remeshing seeds 1-3: triangulation invariance 0.0099 -> 0.0097 of the diagonal, lower
       // on nine of the ten shared sets and equal on the tenth.
       for (int k = 0; k < N; ++k)
-        c.points.push_back(resample_isocurve(*corr[b][t].curve[k], options.fit.max_points_per_curve));
+        c.points.push_back(resample_isocurve(*corr[b][t].curve[k], options.refine.fit.max_points_per_curve));
       fin.curves.push_back(std::move(c));
     }
   }
-  if (options.refine) {
-    res.fit = fit_joints(fin, options.fit);
+  if (options.refine.enabled) {
+    FitJointsOptions fit = options.refine.fit;
+    fit.num_threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    res.fit = fit_joints(fin, fit);
     res.positions = res.fit.joints;
     res.bone_length = res.fit.bone_length;
     res.bone_length_spread = res.fit.max_relative_length_spread;

@@ -14,6 +14,18 @@
 #include "hskel/geometry/sublevel_areas.h"
 
 namespace hskel {
+
+const char* to_string(SourceMethod method) {
+  switch (method) {
+    case SourceMethod::given: return "given";
+    case SourceMethod::automatic: return "automatic";
+    case SourceMethod::identical_connectivity: return "identical-connectivity";
+    case SourceMethod::descriptor: return "descriptor";
+    case SourceMethod::descriptor_other_side: return "descriptor, other side";
+    case SourceMethod::descriptor_mapped_again: return "descriptor, mapped again";
+  }
+  return "unknown";
+}
 namespace {
 
 double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -282,7 +294,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   const PoseGeometry& ref = *ref_->geometry;
   const int source = ref_->source;
   const MapSourceOptions& o = ref_->options;
-  if (same_connectivity(*ref.mesh, *pose.mesh)) return {source, 0.0, "identical-connectivity"};
+  if (same_connectivity(*ref.mesh, *pose.mesh)) return {source, 0.0, SourceMethod::identical_connectivity};
   const Reference& computed = reference();
   const Tips& rt = computed.tips;
   const Eigen::VectorXd& ds = computed.ds;
@@ -402,7 +414,7 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     }
     if (tip >= 0) vertex = pt.vertex[tip], shape = pt.shape[tip];
   }
-  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
+  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), SourceMethod::descriptor};
 }
 
 SourceMatch SourceMapper::refine(const PoseGeometry& pose, int vertex) const {
@@ -414,7 +426,7 @@ SourceMatch SourceMapper::refine(const PoseGeometry& pose, int vertex) const {
   PointShape shape = point_shape(pose, dist, o);
   double cost = shape_cost(shape, source_shape);
   refine_by_shape(pose, source_shape, o, vertex, shape, dist, cost);
-  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), "descriptor"};
+  return {vertex, relative_error(shape.descriptor, source_shape.descriptor), SourceMethod::descriptor};
 }
 
 SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose, const MapSourceOptions& o) {

@@ -179,7 +179,7 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   hooks.peer = [&](const Mesh&) { return d.truth[0]; };
   hooks.peer_name = "truth";
   BenchmarkOptions o;
-  o.extract.refine = false;  // speed: the optimiser is not under test here
+  o.extract.refine.enabled = false;  // speed: the optimiser is not under test here
   const auto a = run_benchmark({d}, hooks, o);
   const std::vector<double> first = lengths;
   lengths.clear();
@@ -269,7 +269,7 @@ TEST(RunBenchmark, FailuresAreReportedPerSetOrThrown) {
   mixed.source_vertex = fig.source_vertex;
   BenchmarkDataset ok = fig;
   BenchmarkOptions o;
-  o.extract.refine = false;
+  o.extract.refine.enabled = false;
   const auto rows = run_benchmark({mixed, ok}, {}, o);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_FALSE(rows[0].given.ran);

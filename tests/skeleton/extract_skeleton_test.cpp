@@ -176,9 +176,9 @@ TEST(ExtractSkeleton, TreeStructureMatchesTheFigure) {
   EXPECT_EQ(r.branches.size(), 6u);
   int roots = 0, tips = 0, junctions = 0;
   for (const auto& j : r.joints) {
-    roots += j.kind == "root";
-    tips += j.kind == "tip";
-    junctions += j.kind == "junction";
+    roots += j.kind == JointKind::root;
+    tips += j.kind == JointKind::tip;
+    junctions += j.kind == JointKind::junction;
   }
   EXPECT_EQ(roots, 1);
   EXPECT_EQ(tips, 4);
@@ -195,7 +195,7 @@ TEST(ExtractSkeleton, NoSpuriousJointOnStraightLimbSegments) {
   for (size_t k = 0; k < run.fig.poses.size(); ++k) {
     const Eigen::MatrixX3d& T = run.fig.poses[k].joints;
     for (size_t j = 0; j < run.result.joints.size(); ++j) {
-      if (run.result.joints[j].kind != "joint") continue;
+      if (run.result.joints[j].kind != JointKind::joint) continue;
       const double d = std::sqrt((T.rowwise() - run.result.positions[k].row(j)).rowwise().squaredNorm().minCoeff());
       EXPECT_LT(d, 0.04 * diag) << "pose " << k << ", joint " << run.result.joints[j].name;
     }
@@ -253,9 +253,9 @@ TEST(ExtractSkeleton, SmoothedCurvatureSeparatesJointsFromTriangulationNoise) {
   std::vector<const Mesh*> poses;
   for (const auto& p : run.fig.poses) poses.push_back(&p.mesh);
   ExtractOptions smoothed;
-  smoothed.curvature_change = ExtractOptions::CurvatureChange::largest;
+  smoothed.score.curvature_change = CurvatureChange::largest;
   ExtractOptions raw = smoothed;
-  raw.curvature_smoothing = 0.0;
+  raw.score.curvature_smoothing = 0.0;
   const ExtractResult r = extract_skeleton(poses, run.fig.poses[0].source_vertex, raw);
   const ExtractResult sm = extract_skeleton(poses, run.fig.poses[0].source_vertex, smoothed);
   auto median_and_max = [](const ExtractResult& e) {
@@ -270,7 +270,7 @@ TEST(ExtractSkeleton, SmoothedCurvatureSeparatesJointsFromTriangulationNoise) {
   std::printf("D per vertex: median %.4f, largest %.4f; smoothed: median %.4f, largest %.4f\n", median_raw, max_raw,
               median_smooth, max_smooth);
   ExtractOptions raw_mean;
-  raw_mean.curvature_smoothing = 0.0;
+  raw_mean.score.curvature_smoothing = 0.0;
   const auto [median_raw_mean, max_raw_mean] =
       median_and_max(extract_skeleton(poses, run.fig.poses[0].source_vertex, raw_mean));
   const auto [median_mean, max_mean] = median_and_max(run.result);
@@ -311,8 +311,8 @@ TEST(ExtractSkeleton, ReferenceEntryOfPoseSourcesIsItsSource) {
   for (const auto& p : run.fig.poses) poses.push_back(&p.mesh);
   const int source = run.fig.poses[0].source_vertex;
   ExtractOptions o;
-  o.pose_sources.assign(poses.size(), -1);
-  o.pose_sources[0] = source;
+  o.source.pose_sources.assign(poses.size(), -1);
+  o.source.pose_sources[0] = source;
   const ExtractResult r = extract_skeleton(poses, -1, o);
   EXPECT_EQ(r.poses[0].source_vertex, source);
   EXPECT_TRUE(r.source_choice.empty()) << r.source_choice;
@@ -340,40 +340,40 @@ TEST(ExtractSkeleton, InvalidArgumentsThrow) {
   o.reference = 5;
   EXPECT_THROW(extract_skeleton(two, 0, o), InvalidInput);
   ExtractOptions offset;
-  offset.limb_saddle_offset = -1.0;
+  offset.correspondence.limb_saddle_offset = -1.0;
   std::string why;
   EXPECT_FALSE(offset.is_valid(&why));
   EXPECT_NE(why.find("limb_saddle_offset"), std::string::npos);
   EXPECT_THROW(extract_skeleton(two, 0, offset), InvalidInput);
   for (double taper : {-0.1, 2.0}) {  // in [0, end_margin = 1.5]
     ExtractOptions t;
-    t.end_margin_taper = taper;
+    t.score.end_margin_taper = taper;
     EXPECT_FALSE(t.is_valid(&why)) << taper;
     EXPECT_NE(why.find("end_margin_taper"), std::string::npos);
   }
   ExtractOptions outliers;
-  outliers.curvature_outlier_poses = -1;
+  outliers.score.curvature_outlier_poses = -1;
   EXPECT_FALSE(outliers.is_valid(&why));
   EXPECT_NE(why.find("curvature_outlier_poses"), std::string::npos);
   ExtractOptions chain;
-  chain.joint_chain_reach = -0.01;
+  chain.placement.chain_reach = -0.01;
   EXPECT_FALSE(chain.is_valid(&why));
-  EXPECT_NE(why.find("joint_chain_reach"), std::string::npos);
+  EXPECT_NE(why.find("placement.chain_reach"), std::string::npos);
   for (double w : {0.0, 1.5}) {  // in (0, 1]
     ExtractOptions tip;
-    tip.articulation_tip_window = w;
+    tip.score.articulation_tip_window = w;
     EXPECT_FALSE(tip.is_valid(&why)) << w;
     EXPECT_NE(why.find("articulation_tip_window"), std::string::npos);
   }
   for (double t : {-0.1, std::numeric_limits<double>::infinity()}) {
     ExtractOptions twins;
-    twins.twin_distance_tolerance = t;
+    twins.constraints.twin_distance_tolerance = t;
     EXPECT_FALSE(twins.is_valid(&why)) << t;
     EXPECT_NE(why.find("twin_distance_tolerance"), std::string::npos);
   }
   for (double f : {-0.1, 1.0}) {  // in [0, 1)
     ExtractOptions plateau;
-    plateau.plateau_fraction = f;
+    plateau.placement.plateau_fraction = f;
     EXPECT_FALSE(plateau.is_valid(&why)) << f;
     EXPECT_NE(why.find("plateau_fraction"), std::string::npos);
   }
@@ -385,7 +385,7 @@ TEST(ExtractSkeleton, AutomaticSourceWhenNoneGiven) {
   const ExtractionRun& run = default_run();
   const std::vector<const Mesh*> two{&run.fig.poses[0].mesh, &run.fig.poses[1].mesh};
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   std::string said;
   Reporter rep;
   rep.on_log = [&](LogLevel, const std::string& m) {
@@ -394,7 +394,7 @@ TEST(ExtractSkeleton, AutomaticSourceWhenNoneGiven) {
   const ExtractResult r = extract_skeleton(two, -1, o, rep);
   EXPECT_FALSE(r.source_choice.empty());
   EXPECT_NE(said.find(r.source_choice), std::string::npos);
-  EXPECT_EQ(r.poses[0].source_method, "automatic");
+  EXPECT_EQ(r.poses[0].source_method, SourceMethod::automatic);
   const SyntheticPose& p0 = run.fig.poses[0];
   const double err = (p0.mesh.V().row(r.poses[0].source_vertex) - p0.tips.row(0)).norm() / p0.mesh.bbox_diagonal();
   EXPECT_LT(err, 0.05) << r.source_choice;
@@ -421,10 +421,10 @@ TEST(ExtractSkeleton, MirrorTwinsCarryTheSameJointsOnCheburashka) {
   std::map<int, int> chains;  // chain length -> number of tips
   int tips = 0;
   for (size_t j = 0; j < r.joints.size(); ++j) {
-    if (r.joints[j].kind != "tip") continue;
+    if (r.joints[j].kind != JointKind::tip) continue;
     ++tips;
     int length = 0;
-    for (int x = static_cast<int>(j); x >= 0 && children[x] <= 1 && r.joints[x].kind != "root"; x = r.joints[x].parent)
+    for (int x = static_cast<int>(j); x >= 0 && children[x] <= 1 && r.joints[x].kind != JointKind::root; x = r.joints[x].parent)
       ++length;
     ++chains[length];
   }
@@ -449,9 +449,9 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   auto chain_joints = [](const ExtractResult& r) {
     std::map<int, int> out;
     for (size_t j = 0; j < r.joints.size(); ++j) {
-      if (r.joints[j].kind != "tip") continue;
+      if (r.joints[j].kind != JointKind::tip) continue;
       int n = 0;
-      for (int x = r.joints[j].parent; x >= 0 && r.joints[x].kind == "joint"; x = r.joints[x].parent) ++n;
+      for (int x = r.joints[j].parent; x >= 0 && r.joints[x].kind == JointKind::joint; x = r.joints[x].parent) ++n;
       out[static_cast<int>(j)] = n;
     }
     return out;
@@ -464,10 +464,10 @@ TEST(ExtractSkeleton, CheburashkaArmsBendNearTheirHands) {
   };
   const ExtractResult now = extract_skeleton(poses, d.source_vertex);
   ExtractOptions full;
-  full.articulation_tip_window = 1.0;
-  full.pointed_tip_ratio = 0.0;
+  full.score.articulation_tip_window = 1.0;
+  full.score.pointed_tip_ratio = 0.0;
   ExtractOptions full_smoothed = full;
-  full.curvature_smoothing = 0.0;
+  full.score.curvature_smoothing = 0.0;
   const ExtractResult before = extract_skeleton(poses, d.source_vertex, full);
   const ExtractResult smoothed = extract_skeleton(poses, d.source_vertex, full_smoothed);
   int hands = 0;
@@ -513,12 +513,12 @@ TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
     int best = -1;
     double best_d = 0.0;
     for (size_t j = 0; j < r.joints.size(); ++j) {
-      if (r.joints[j].kind != "tip") continue;
+      if (r.joints[j].kind != JointKind::tip) continue;
       const double dist = (P.row(j) - d.truth[0].joints.row(truth_joint)).norm();
       if (best < 0 || dist < best_d) best = static_cast<int>(j), best_d = dist;
     }
     int x = best;
-    while (x >= 0 && r.joints[x].kind != "junction") x = r.joints[x].parent;
+    while (x >= 0 && r.joints[x].kind != JointKind::junction) x = r.joints[x].parent;
     return x;
   };
   const int front_l = junction_above_tip_near(4), front_r = junction_above_tip_near(6);
@@ -571,9 +571,9 @@ TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
   for (const Mesh& m : d.poses) shared.push_back(&m);
   for (const Mesh& m : renumbered) general.push_back(&m);
   ExtractOptions given_sources;
-  given_sources.pose_sources = sources;
+  given_sources.source.pose_sources = sources;
   const ExtractResult a = extract_skeleton(shared, source), b = extract_skeleton(general, source, given_sources);
-  EXPECT_EQ(a.poses[1].source_method, "identical-connectivity");
+  EXPECT_EQ(a.poses[1].source_method, SourceMethod::identical_connectivity);
   ASSERT_EQ(a.joints.size(), b.joints.size());
   EXPECT_LT(mean_joints_apart(a, b, d.poses), 0.004);
 }
@@ -681,7 +681,7 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   for (const Mesh& m : remeshed) poses.push_back(&m);
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   const ExtractResult r = extract_skeleton(poses, source, o);
   expect_extremities_on_their_limbs(d, picked, remeshed, r, "horse-16");
 }
@@ -725,7 +725,7 @@ TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
       source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(given).transpose());
     }
     ExtractOptions o;
-    o.refine = false;
+    o.refine.enabled = false;
     const ExtractResult r = extract_skeleton(poses, source, o);
     ASSERT_EQ(r.constraints.size(), 4u) << c.name << ": feet and hands";
     expect_extremities_on_their_limbs(d, c.picked, remeshed, r,
@@ -746,7 +746,7 @@ TEST(ExtractSkeleton, NearlyTiedExtremitiesAreAssignedByTheirDistancesToTheOther
   const std::vector<size_t> picked{0, 2};
   const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, {1.373850, 1.442955});
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   const ExtractResult r = extract_skeleton({&remeshed[0], &remeshed[1]}, -1, o);
   ASSERT_EQ(r.constraints.size(), 10u) << "hooves, tail, horns, ears and udder";
   expect_extremities_on_their_limbs(d, picked, remeshed, r, "cow", 0.1);
@@ -765,13 +765,13 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   const GivenAndRemeshed s = given_and_remeshed(data, "cat");
   auto run = [&](double taper) {
     ExtractOptions o;
-    o.end_margin_taper = taper;
+    o.score.end_margin_taper = taper;
     const BothRuns r = extract_both(s, o);
     std::printf("cat, end margin taper %.2f: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", taper,
                 r.given.joints.size(), r.remeshed.joints.size(), r.apart);
     return std::make_pair(r.given.joints.size() == r.remeshed.joints.size(), r.apart);
   };
-  const auto [same_count, apart] = run(ExtractOptions{}.end_margin_taper);
+  const auto [same_count, apart] = run(ExtractOptions{}.score.end_margin_taper);
   EXPECT_TRUE(same_count);
   EXPECT_LT(apart, 0.0125);
 }
@@ -790,10 +790,10 @@ TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
                                                  0.939839, 1.015699, 1.007362, 0.983045});
   auto run = [&](double exit_radii) {
     ExtractOptions o;
-    o.bone_exit_radii = exit_radii;
+    o.placement.bone_exit_radii = exit_radii;
     return extract_both_reported(s, o, "cat (benchmark seed 10), bone_exit_radii " + std::to_string(exit_radii));
   };
-  const BothRuns with = run(ExtractOptions{}.bone_exit_radii);
+  const BothRuns with = run(ExtractOptions{}.placement.bone_exit_radii);
   EXPECT_EQ(with.given.joints.size(), with.remeshed.joints.size());
   EXPECT_LT(with.apart, 0.0100);
   const BothRuns without = run(0.0);
@@ -812,10 +812,10 @@ TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing)
   const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.005538, 0.908416, 1.079373});
   auto run = [&](double rigid_bend) {
     ExtractOptions o;
-    o.rigid_bend_degrees = rigid_bend;
+    o.placement.rigid_bend_degrees = rigid_bend;
     return extract_both_reported(s, o, "cow (benchmark seed 9), rigid_bend_degrees " + std::to_string(rigid_bend));
   };
-  const BothRuns with = run(ExtractOptions{}.rigid_bend_degrees);
+  const BothRuns with = run(ExtractOptions{}.placement.rigid_bend_degrees);
   const BothRuns without = run(0.0);
   EXPECT_EQ(with.given.joints.size(), without.given.joints.size()) << "no joint of the poses as given goes";
   EXPECT_EQ(with.remeshed.joints.size() + 2, without.remeshed.joints.size()) << "one joint per horn goes";
@@ -828,7 +828,7 @@ TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing)
 double neck_joints_apart(const BothRuns& r, const std::vector<Mesh>& poses) {
   auto neck = [](const ExtractResult& x) {
     for (size_t j = 0; j < x.joints.size(); ++j)
-      if (x.joints[j].kind == "joint" && x.joints[j].parent >= 0 && x.joints[x.joints[j].parent].kind == "root")
+      if (x.joints[j].kind == JointKind::joint && x.joints[j].parent >= 0 && x.joints[x.joints[j].parent].kind == JointKind::root)
         return static_cast<int>(j);
     return -1;
   };
@@ -851,13 +851,13 @@ TEST(ExtractSkeleton, FoxNeckJointAtItsPlateausCentreOnTheBenchmarksSeed2Remeshi
       data, "fox-run", {1.086178, 0.914656, 0.943930, 1.086104, 0.986691, 0.929303, 1.016128, 0.914901});
   auto run = [&](double fraction) {
     ExtractOptions o;
-    o.plateau_fraction = fraction;
+    o.placement.plateau_fraction = fraction;
     const BothRuns r =
         extract_both_reported(s, o, "Fox (benchmark seed 2), plateau_fraction " + std::to_string(fraction));
     std::printf("  the neck joints %.4f of the diagonal apart\n", neck_joints_apart(r, s.d.poses));
     return r;
   };
-  const BothRuns with = run(ExtractOptions{}.plateau_fraction);
+  const BothRuns with = run(ExtractOptions{}.placement.plateau_fraction);
   const BothRuns without = run(0.0);
   EXPECT_LT(neck_joints_apart(with, s.d.poses), 0.02);
   EXPECT_GT(neck_joints_apart(without, s.d.poses), 0.03) << "the test no longer shows the case";
@@ -876,17 +876,17 @@ TEST(ExtractSkeleton, CowHeadIsOneJunctionWhicheverOrderItsPartsSplitOffOnTheBen
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.074770, 1.018391, 1.088591});
   const BothRuns r = extract_both_reported(s, {}, "cow (benchmark seed 1)");
-  auto count = [](const ExtractResult& x, const std::string& kind) {
+  auto count = [](const ExtractResult& x, JointKind kind) {
     return std::count_if(x.joints.begin(), x.joints.end(), [&](const ExtractedJoint& j) { return j.kind == kind; });
   };
   auto inner_branches = [](const ExtractResult& x) {
     return std::count_if(x.branches.begin(), x.branches.end(), [](const std::vector<int>& l) { return l.size() > 1; });
   };
-  std::printf("  junctions %ld / %ld, inner branches %ld / %ld\n", static_cast<long>(count(r.given, "junction")),
-              static_cast<long>(count(r.remeshed, "junction")), static_cast<long>(inner_branches(r.given)),
+  std::printf("  junctions %ld / %ld, inner branches %ld / %ld\n", static_cast<long>(count(r.given, JointKind::junction)),
+              static_cast<long>(count(r.remeshed, JointKind::junction)), static_cast<long>(inner_branches(r.given)),
               static_cast<long>(inner_branches(r.remeshed)));
   ASSERT_GT(inner_branches(r.remeshed), inner_branches(r.given)) << "the test no longer shows the case";
-  EXPECT_EQ(count(r.given, "junction"), count(r.remeshed, "junction"));
+  EXPECT_EQ(count(r.given, JointKind::junction), count(r.remeshed, JointKind::junction));
   EXPECT_LT(r.apart, 0.0085);
 }
 
@@ -923,7 +923,7 @@ TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   ExtractResult r;
   ASSERT_NO_THROW(r = extract_skeleton(poses, source, o));
   const ClosestPointQuery given0(d.poses[0]), given2(d.poses[2]);
@@ -959,14 +959,14 @@ TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
   const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1], &remeshed[2]};
   const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   const ExtractResult r = extract_skeleton(poses, source, o);
   for (size_t i = 1; i < picked.size(); ++i) {
     const Mesh& given = d.poses[picked[i]];
     const Eigen::RowVector3d found = remeshed[i].V().row(r.poses[i].source_vertex);
     const double error = (found - given.V().row(d.source_vertex)).norm() / given.bbox_diagonal();
     std::printf("cheburashka seed-3 pose %zu: source %.4f of the diagonal from the face (%s)\n", picked[i], error,
-                r.poses[i].source_method.c_str());
+                to_string(r.poses[i].source_method));
     EXPECT_LT(error, 0.05) << "pose " << picked[i];
   }
 }
@@ -1001,12 +1001,12 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   const GivenAndRemeshed s = given_and_remeshed(data, "lion");
-  for (const auto change : {ExtractOptions::CurvatureChange::largest, ExtractOptions::CurvatureChange::mean}) {
+  for (const auto change : {CurvatureChange::largest, CurvatureChange::mean}) {
     ExtractOptions o;
-    o.curvature_change = change;
+    o.score.curvature_change = change;
     const BothRuns r = extract_both(s, o);
     std::printf("lion, D as the %s change: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
-                change == ExtractOptions::CurvatureChange::mean ? "mean" : "largest", r.given.joints.size(),
+                change == CurvatureChange::mean ? "mean" : "largest", r.given.joints.size(),
                 r.remeshed.joints.size(), r.apart);
     EXPECT_LT(r.apart, 0.0125);
   }
@@ -1087,15 +1087,15 @@ TEST(ExtractSkeleton, SourceIsMappedAgainWhenTheExtremitiesDoNotMatchFromIt) {
   const std::vector<Mesh> m = test::remesh_like_the_benchmark(d, {0, 7}, {0.701794, 1.147861});
   const int source = ClosestPointQuery(m[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
   ExtractOptions o;
-  o.refine = false;
+  o.refine.enabled = false;
   ExtractResult r;
   ASSERT_NO_THROW(r = extract_skeleton({&m[0], &m[1]}, source, o));
   const double off = (m[1].V().row(r.poses[1].source_vertex) - d.poses[7].V().row(d.source_vertex)).norm() /
                      d.poses[7].bbox_diagonal();
   std::printf("horse-16 pose 7 (benchmark seed 4, edge jitter 0.3): source %s, %.3f of the diagonal from the nose, "
               "largest extremity mismatch %.3f\n",
-              r.poses[1].source_method.c_str(), off, r.poses[1].extremity_mismatch);
-  EXPECT_EQ(r.poses[1].source_method, "descriptor, mapped again");
+              to_string(r.poses[1].source_method), off, r.poses[1].extremity_mismatch);
+  EXPECT_EQ(r.poses[1].source_method, SourceMethod::descriptor_mapped_again);
   EXPECT_LT(off, 0.03);
   EXPECT_LT(r.poses[1].extremity_mismatch, 0.5);
 }
@@ -1113,20 +1113,20 @@ TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithT
     o.target_edge_length = edge;
     return isotropic_remesh(m, o);
   };
-  auto run = [&](ExtractOptions::CurvatureChange change) {
+  auto run = [&](CurvatureChange change) {
     BenchmarkOptions o;
     o.seed = 1;
-    o.extract.curvature_change = change;
+    o.extract.score.curvature_change = change;
     const BenchmarkRow r = run_benchmark({d}, hooks, o).at(0);
     std::printf("synthetic (benchmark seed 1), D as the %s change: %d / %d joints as given / remeshed (%lld true), "
                 "invariance %.4f, CD-J2J to the truth %.4f / %.4f\n",
-                change == ExtractOptions::CurvatureChange::mean ? "mean" : "largest", r.given.joints,
+                change == CurvatureChange::mean ? "mean" : "largest", r.given.joints,
                 r.remeshed.joints, static_cast<long long>(r.truth_joints), r.invariance_cd_j2j,
                 r.given.score.cd_j2j, r.remeshed.score.cd_j2j);
     return r;
   };
-  const BenchmarkRow largest = run(ExtractOptions::CurvatureChange::largest);
-  const BenchmarkRow mean = run(ExtractOptions::CurvatureChange::mean);
+  const BenchmarkRow largest = run(CurvatureChange::largest);
+  const BenchmarkRow mean = run(CurvatureChange::mean);
   ASSERT_TRUE(mean.given.ran && mean.remeshed.ran);
   EXPECT_EQ(mean.given.joints, mean.remeshed.joints);
   EXPECT_LT(mean.invariance_cd_j2j, 0.002);
@@ -1163,14 +1163,14 @@ TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
         ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
     auto apart = [&](double ratio) {
       ExtractOptions o;
-      o.pointed_tip_ratio = ratio;
+      o.score.pointed_tip_ratio = ratio;
       const ExtractResult a = extract_skeleton(given, d.source_vertex, o), b = extract_skeleton(poses, source, o);
       const double x = mean_joints_apart(a, b, d.poses);
       std::printf("cheburashka (benchmark seed %d), pointed_tip_ratio %.2f: %zu / %zu joints as given / remeshed, "
                   "%.4f of the diagonal apart\n", seed, ratio, a.joints.size(), b.joints.size(), x);
       return x;
     };
-    const double local = apart(0.0), pointed = apart(ExtractOptions{}.pointed_tip_ratio);
+    const double local = apart(0.0), pointed = apart(ExtractOptions{}.score.pointed_tip_ratio);
     EXPECT_LT(pointed, 0.0105) << "seed " << seed;
     EXPECT_LT(pointed, local - 0.001) << "seed " << seed;
   }

@@ -32,7 +32,7 @@ TEST(MapSource, DescriptorFindsTheNoseOnDifferentTriangulations) {
     ASSERT_NE(pose.mesh.num_vertices(), fig.poses[0].mesh.num_vertices());
     const PoseGeometry g = pose_geometry(pose.mesh);
     const SourceMatch m = map_source(ref, fig.poses[0].source_vertex, g);
-    EXPECT_EQ(m.method, "descriptor");
+    EXPECT_EQ(m.method, SourceMethod::descriptor);
     const double err = (pose.mesh.V().row(m.vertex) - pose.tips.row(0)).norm() / pose.mesh.bbox_diagonal();
     // Measured: 0.050 and 0.052 of the diagonal (the match lands on the head, a few mesh cells from the
     // nose tip); a wrong tip (a hand, a foot) would be 0.3 or more away.
@@ -296,7 +296,7 @@ TEST(MapSource, IdenticalConnectivityKeepsTheIndex) {
   const PoseGeometry a = pose_geometry(m), b = pose_geometry(scaled);
   const SourceMatch s = map_source(a, 17, b);
   EXPECT_EQ(s.vertex, 17);
-  EXPECT_EQ(s.method, "identical-connectivity");
+  EXPECT_EQ(s.method, SourceMethod::identical_connectivity);
   EXPECT_THROW(map_source(a, -1, b), InvalidInput);
 }
 

@@ -50,10 +50,22 @@ struct MapSourceOptions {
   bool is_valid(std::string* why) const;
 };
 
+// How a pose's source was found.
+enum class SourceMethod {
+  given,                    // given by the user
+  automatic,                // chosen on the reference (choose_source)
+  identical_connectivity,   // the reference's vertex index, the connectivity being identical
+  descriptor,               // mapped by descriptor (SourceMapper)
+  descriptor_other_side,    // mapped, then moved to the reference's side of the symmetry plane
+  descriptor_mapped_again   // mapped again from more samples when the extremities did not match
+};
+// "given", "automatic", "identical-connectivity", "descriptor", "descriptor, other side", "descriptor, mapped again"
+const char* to_string(SourceMethod method);
+
 struct SourceMatch {
   int vertex = -1;
   double descriptor_error = 0.0;  // relative; 0 for the identical-connectivity path
-  std::string method;             // "identical-connectivity", "descriptor"
+  SourceMethod method = SourceMethod::descriptor;  // identical_connectivity or descriptor
 };
 
 // Protrusion tips of a pose (highest centricity first).
