@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -75,6 +76,13 @@ constexpr double kCrossWeight = 5.0;
 // A cluster of nearly tied extremities is assigned again when another permutation of its candidates has at most this
 // fraction of the current one's pairwise-distance inconsistency.
 constexpr double kClusterGain = 0.5;
+// Clusters of nearly tied extremities of this many members are permuted (a pair is the mirror tests'; more than a
+// handful is not enumerated).
+constexpr int kClusterMin = 3, kClusterMax = 6;
+// The candidates' persistence, as fractions of the reference's, tried in order while there are too few.
+constexpr double kCandidatePersistence[] = {0.5, 0.25, 0.1};
+// Two matched extremities closer than this fraction of their reference distance are on one limb.
+constexpr double kCollapse = 0.5;
 
 ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_source,
                                            const std::vector<Extremity>& extremities, int quantiles,
@@ -158,9 +166,14 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   return r;
 }
 
-int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
-                               const Eigen::MatrixXd& candidate_distance, double max_mismatch,
-                               const std::string& pose_name, std::vector<int>& assignment, double collapse) {
+namespace {
+
+// separate_collapsed_matches without the throw: the number of reassignments, or nullopt (and `failure`) when no
+// candidate fits.
+std::optional<int> separate_or_fail(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
+                                    const Eigen::MatrixXd& candidate_distance, double max_mismatch,
+                                    const std::string& pose_name, std::vector<int>& assignment, double collapse,
+                                    std::string* failure) {
   const int nr = static_cast<int>(cost.rows()), nc = static_cast<int>(cost.cols());
   if (static_cast<int>(assignment.size()) != nr || reference_distance.rows() != nr ||
       reference_distance.cols() != nr || candidate_distance.rows() != nc || candidate_distance.cols() != nc)
@@ -196,7 +209,8 @@ int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixX
       msg << pose_name << ": extremities " << wi << " and " << wj << " of the reference both match one limb of the "
           << "pose (their geodesic distance is " << worst << " of the reference's) and no other candidate fits; is "
           << "the source mapped onto the right place? (give it per pose: --pose-sources)";
-      throw InvalidInput(msg.str());
+      *failure = msg.str();
+      return std::nullopt;
     }
     assignment[move] = best;
     ++moves;
@@ -204,145 +218,154 @@ int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixX
   return moves;
 }
 
-ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
-                                 const HarmonicFieldOptions& options, double max_mismatch,
-                                 const std::string& pose_name, int quantiles) {
+// The pose's candidate extremities and their costs against the reference's.
+struct Candidates {
+  std::vector<Extremity> extremity;
+  std::vector<Eigen::VectorXd> distance;  // per candidate, its geodesic distance field
+  Eigen::VectorXd from_source;
+  Eigen::MatrixXd cost;       // reference extremities x candidates
+  Eigen::MatrixXd ref_pair;   // between reference extremities, / sqrt(area)
+  Eigen::MatrixXd cand_pair;  // between candidates, / sqrt(area)
+};
+
+// Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to a
+// tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is depends on
+// the pose and the triangulation. The assignment takes the best of them. nullopt (and `failure`) when there are
+// fewer candidates than reference extremities.
+std::optional<Candidates> find_candidates(const ReferenceExtremities& reference, const PoseGeometry& pose,
+                                          int pose_source, const HarmonicFieldOptions& options, int quantiles,
+                                          const std::string& pose_name, std::string* failure) {
   const PoseGeometry& ref = *reference.geometry;
   const std::vector<Extremity>& ref_ext = reference.extremities;
-  const std::vector<Eigen::VectorXd>& ref_q = reference.descriptor;
-  // Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to
-  // a tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is
-  // depends on the pose and the triangulation (measured: a remeshed cat pose and a coarse Fox frame lost one
-  // extremity at half the reference's threshold). The assignment below takes the best of the candidates.
+  Candidates c;
   HarmonicFieldOptions o = options;
   const Eigen::VectorXd p = poisson_field(*pose.mesh, pose.ops, pose_source, o);
-  Eigen::VectorXd from_source = pose.geodesic->distance({pose_source});
-  std::vector<Extremity> cand;
-  for (const double factor : {0.5, 0.25, 0.1}) {
+  c.from_source = pose.geodesic->distance({pose_source});
+  for (const double factor : kCandidatePersistence) {
     o.min_persistence = options.min_persistence * factor;
-    cand = find_extremities(*pose.mesh, pose.ops, p, pose_source, from_source, o);
-    if (cand.size() >= ref_ext.size()) break;
+    c.extremity = find_extremities(*pose.mesh, pose.ops, p, pose_source, c.from_source, o);
+    if (c.extremity.size() >= ref_ext.size()) break;
   }
-  const int nr = static_cast<int>(ref_ext.size()), nc = static_cast<int>(cand.size());
+  const int nr = static_cast<int>(ref_ext.size()), nc = static_cast<int>(c.extremity.size());
   if (nc < nr) {
     std::ostringstream msg;
     msg << pose_name << ": found " << nc << " extremities but the reference has " << nr
         << "; the poses cannot be given the same boundary constraints (is it the same character? a limb "
            "touching the body merges two extremities)";
-    throw InvalidInput(msg.str());
+    *failure = msg.str();
+    return std::nullopt;
   }
   const double sr = std::sqrt(ref.area), sp = std::sqrt(pose.area);
-  std::vector<Eigen::VectorXd> pose_d(nc), pose_q(nc);
+  std::vector<Eigen::VectorXd> pose_q(nc);
+  c.distance.resize(nc);
   for (int j = 0; j < nc; ++j) {
-    pose_d[j] = pose.geodesic->distance({cand[j].vertex});
-    pose_q[j] = distance_quantiles(pose, pose_d[j], quantiles);
+    c.distance[j] = pose.geodesic->distance({c.extremity[j].vertex});
+    pose_q[j] = distance_quantiles(pose, c.distance[j], quantiles);
   }
-  Eigen::MatrixXd cost(nr, nc);
+  c.cost.resize(nr, nc);
   for (int i = 0; i < nr; ++i)
     for (int j = 0; j < nc; ++j) {
-      const double gi = ref_ext[i].geodesic / sr, gj = cand[j].geodesic / sp;
-      cost(i, j) = std::abs(gj - gi) / std::max(gi, 1e-12) + (pose_q[j] - ref_q[i]).norm() / ref_q[i].norm();
+      const double gi = ref_ext[i].geodesic / sr, gj = c.extremity[j].geodesic / sp;
+      c.cost(i, j) = std::abs(gj - gi) / std::max(gi, 1e-12) +
+                     (pose_q[j] - reference.descriptor[i]).norm() / reference.descriptor[i].norm();
     }
-  const std::vector<int> a = min_cost_assignment(cost);
-  ExtremityMatch out;
-  out.vertices.resize(nr);
-  std::vector<int> col(nr);
-  for (int i = 0; i < nr; ++i) {
-    col[i] = a[i];
-    out.max_mismatch = std::max(out.max_mismatch, cost(i, a[i]));
-    if (cost(i, a[i]) > max_mismatch) {
-      std::ostringstream msg;
-      msg << pose_name << ": extremity " << i << " of the reference (vertex " << ref_ext[i].vertex
-          << ") has no counterpart: best relative mismatch " << cost(i, a[i]) << " > " << max_mismatch
-          << " (are the poses of one character, and near-isometric?)";
-      throw InvalidInput(msg.str());
-    }
-  }
-  // Two extremities on one limb (measured: a remeshed cheburashka pose whose mapped source sat on the back of its
-  // head had both hands' constraints on one hand, 0.1 apart instead of 0.5 of sqrt(area); the harmonic function
-  // then had no maximum at one of them).
-  Eigen::MatrixXd ref_pair(nr, nr), cand_pair(nc, nc);
+  c.ref_pair.resize(nr, nr);
+  c.cand_pair.resize(nc, nc);
   for (int i = 0; i < nr; ++i)
-    for (int j = 0; j < nr; ++j) ref_pair(i, j) = reference.distance[i][ref_ext[j].vertex] / sr;
+    for (int j = 0; j < nr; ++j) c.ref_pair(i, j) = reference.distance[i][ref_ext[j].vertex] / sr;
   for (int i = 0; i < nc; ++i)
-    for (int j = 0; j < nc; ++j) cand_pair(i, j) = pose_d[i][cand[j].vertex] / sp;
-  out.separated = separate_collapsed_matches(cost, ref_pair, cand_pair, max_mismatch, pose_name, col);
-  if (out.separated > 0)
-    for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
-  // Near ties across symmetry groups: a cow's two hind hooves and its tail are about as far from the nose, with
-  // alike descriptors, and when a pose raises the tail each of the three fits each candidate within 0.06-0.14
-  // (measured: its pose 2 on the benchmark's seed 1 with --edge-jitter 0.5). The assignment then put one hoof's
-  // constraint on the tail, the tail's on the other hoof and that hoof's on the first: a cycle of three, which no
-  // swap of two mends. Extremities are clustered when each could take the other's candidate within kAmbiguity of its
-  // own cost; in a cluster of 3 to 6 with members of more than one symmetry group (a pair is the mirror tests' below)
-  // every permutation of the cluster's candidates within kAmbiguity of the assignment's cost is scored by the
-  // summed squared difference of its geodesic distances (to the other extremities and within the cluster) from the
-  // reference's, and the best replaces the assignment if it halves that sum (the cow: 0.147 -> 0.059). Mirror twins
-  // in a cluster are ordered again by the tests below. A handful of extremities: enumerated by hand.
-  {
-    std::vector<int> root(nr);
-    std::iota(root.begin(), root.end(), 0);
-    std::function<int(int)> find = [&](int x) { return root[x] == x ? x : root[x] = find(root[x]); };
+    for (int j = 0; j < nc; ++j) c.cand_pair(i, j) = c.distance[i][c.extremity[j].vertex] / sp;
+  return c;
+}
+
+double largest_cost(const Eigen::MatrixXd& cost, const std::vector<int>& col) {
+  double m = 0.0;
+  for (int i = 0; i < static_cast<int>(col.size()); ++i) m = std::max(m, cost(i, col[i]));
+  return m;
+}
+
+// Near ties across symmetry groups: a cow's two hind hooves and its tail are about as far from the nose, with alike
+// descriptors, and when a pose raises the tail each of the three fits each candidate nearly as well; the assignment
+// can then make a cycle of three, which no swap of two mends. Extremities are clustered when each could take the
+// other's candidate within kAmbiguity of its own cost; in a cluster of 3 to 6 with members of more than one symmetry
+// group (a pair is the mirror tests') every permutation of the cluster's candidates within kAmbiguity of the
+// assignment's cost is scored by the summed squared difference of its geodesic distances (to the other extremities
+// and within the cluster) from the reference's, and the best replaces the assignment if it has at most kClusterGain
+// of that sum. Mirror twins in a cluster are ordered again by the mirror tests. Returns true when `col` changed.
+bool resolve_near_ties(const std::vector<Extremity>& ref_ext, const Candidates& c, double max_mismatch,
+                       std::vector<int>& col) {
+  const Eigen::MatrixXd& cost = c.cost;
+  const int nr = static_cast<int>(col.size());
+  std::vector<int> root(nr);
+  std::iota(root.begin(), root.end(), 0);
+  std::function<int(int)> find = [&](int x) { return root[x] == x ? x : root[x] = find(root[x]); };
+  for (int i = 0; i < nr; ++i)
+    for (int k = i + 1; k < nr; ++k)
+      if (cost(i, col[k]) < cost(i, col[i]) + kAmbiguity && cost(k, col[i]) < cost(k, col[k]) + kAmbiguity &&
+          cost(i, col[k]) <= max_mismatch && cost(k, col[i]) <= max_mismatch)
+        root[find(i)] = find(k);
+  bool moved = false;
+  for (int r0 = 0; r0 < nr; ++r0) {
+    std::vector<int> members;
     for (int i = 0; i < nr; ++i)
-      for (int k = i + 1; k < nr; ++k)
-        if (cost(i, col[k]) < cost(i, col[i]) + kAmbiguity && cost(k, col[i]) < cost(k, col[k]) + kAmbiguity &&
-            cost(i, col[k]) <= max_mismatch && cost(k, col[i]) <= max_mismatch)
-          root[find(i)] = find(k);
-    bool moved = false;
-    for (int r0 = 0; r0 < nr; ++r0) {
-      std::vector<int> members;
-      for (int i = 0; i < nr; ++i)
-        if (find(i) == r0) members.push_back(i);
-      const int m = static_cast<int>(members.size());
-      if (m < 3 || m > 6) continue;
-      bool groups = false;
-      for (int i : members) groups |= ref_ext[i].symmetry_group != ref_ext[members[0]].symmetry_group;
-      if (!groups) continue;
-      auto inconsistency = [&](const std::vector<int>& taken) {  // taken[a]: the candidate of members[a]
-        double e = 0.0;
-        for (int a = 0; a < m; ++a) {
-          const int i = members[a];
-          for (int c = 0; c < nr; ++c)
-            if (find(c) != r0) e += std::pow(ref_pair(i, c) - cand_pair(taken[a], col[c]), 2);
-          for (int b = a + 1; b < m; ++b) e += std::pow(ref_pair(i, members[b]) - cand_pair(taken[a], taken[b]), 2);
-        }
-        return e;
-      };
-      std::vector<int> now;
-      double unary = 0.0;
-      for (int i : members) now.push_back(col[i]), unary += cost(i, col[i]);
-      const double e0 = inconsistency(now);
-      std::vector<int> perm = now, best = now;
-      std::sort(perm.begin(), perm.end());
-      double best_e = e0;
-      do {
-        double u = 0.0;
-        bool fits = true;
-        for (int a = 0; a < m; ++a) u += cost(members[a], perm[a]), fits &= cost(members[a], perm[a]) <= max_mismatch;
-        if (!fits || u > unary + kAmbiguity) continue;
-        const double e = inconsistency(perm);
-        if (e < best_e) best_e = e, best = perm;
-      } while (std::next_permutation(perm.begin(), perm.end()));
-      if (best != now && best_e < kClusterGain * e0) {
-        for (int a = 0; a < m; ++a) col[members[a]] = best[a];
-        moved = true;
+      if (find(i) == r0) members.push_back(i);
+    const int m = static_cast<int>(members.size());
+    if (m < kClusterMin || m > kClusterMax) continue;
+    bool groups = false;
+    for (int i : members) groups |= ref_ext[i].symmetry_group != ref_ext[members[0]].symmetry_group;
+    if (!groups) continue;
+    auto inconsistency = [&](const std::vector<int>& taken) {  // taken[a]: the candidate of members[a]
+      double e = 0.0;
+      for (int a = 0; a < m; ++a) {
+        const int i = members[a];
+        for (int x = 0; x < nr; ++x)
+          if (find(x) != r0) e += std::pow(c.ref_pair(i, x) - c.cand_pair(taken[a], col[x]), 2);
+        for (int b = a + 1; b < m; ++b) e += std::pow(c.ref_pair(i, members[b]) - c.cand_pair(taken[a], taken[b]), 2);
       }
-    }
-    if (moved) {
-      out.max_mismatch = 0.0;
-      for (int i = 0; i < nr; ++i) out.max_mismatch = std::max(out.max_mismatch, cost(i, col[i]));
+      return e;
+    };
+    std::vector<int> now;
+    double unary = 0.0;
+    for (int i : members) now.push_back(col[i]), unary += cost(i, col[i]);
+    const double e0 = inconsistency(now);
+    std::vector<int> perm = now, best = now;
+    std::sort(perm.begin(), perm.end());
+    double best_e = e0;
+    do {
+      double u = 0.0;
+      bool fits = true;
+      for (int a = 0; a < m; ++a) u += cost(members[a], perm[a]), fits &= cost(members[a], perm[a]) <= max_mismatch;
+      if (!fits || u > unary + kAmbiguity) continue;
+      const double e = inconsistency(perm);
+      if (e < best_e) best_e = e, best = perm;
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    if (best != now && best_e < kClusterGain * e0) {
+      for (int a = 0; a < m; ++a) col[members[a]] = best[a];
+      moved = true;
     }
   }
+  return moved;
+}
+
+// Left and right (the header's "mirror twins"): each mirror pair, and each alike pair whose assignment nearly ties,
+// keeps or swaps its candidates by the orientation votes of the landmarks and the cross distances to the pairs
+// settled before it. Returns the number of swaps.
+int settle_mirror_pairs(const ReferenceExtremities& reference, const PoseGeometry& pose, const Candidates& c,
+                        std::vector<int>& col) {
+  const Eigen::MatrixXd& cost = c.cost;
+  const std::vector<Extremity>& cand = c.extremity;
+  const int nr = static_cast<int>(col.size());
+  int swaps = 0;
   // The orientation vote of a pair as assigned now: each landmark votes for its reading, weighted by how clear the
   // orientation is there on the reference and on the pose; > 0 keeps the assignment, < 0 swaps it.
   auto orientation_vote = [&](const MirrorPair& mp) {
     const int i = mp.a, j = mp.b;
-    const Eigen::VectorXd field = orientation_field(pose, pose_d[col[i]], pose_d[col[j]]);
+    const Eigen::VectorXd field = orientation_field(pose, c.distance[col[i]], c.distance[col[j]]);
     const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
-    const MirrorOrientation ok = orientation_in_balls(pose, from_source, field, {rk})[0];
+    const MirrorOrientation ok = orientation_in_balls(pose, c.from_source, field, {rk})[0];
     double vote = mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
     for (const MirrorCue& cue : mp.cues) {
-      const Eigen::VectorXd& dl = pose_d[col[cue.landmark]];
+      const Eigen::VectorXd& dl = c.distance[col[cue.landmark]];
       const double rl = cue.scale * std::min(dl[cand[col[i]].vertex], dl[cand[col[j]].vertex]);
       const MirrorOrientation ol = orientation_in_balls(pose, dl, field, {rl})[0];
       vote += cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
@@ -385,15 +408,12 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
   tests.insert(tests.end(), later.begin(), later.end());
   // Cross distances: a reflection swaps both members of every pair, so the geodesic distances from a pair's members
   // to a settled pair's (isometry-invariant) tell a straight assignment from a crossed one relative to it; the
-  // orientation cannot (a human's feet seen from its head, hands and each other: its votes for the feet are
-  // 0.003-0.12 against 0.35-0.63 for the hands on the crane). For pair (i, j), over the members c of the pairs
-  // settled before it, S = sum (d0(i, c) - d(i, c))^2 + (d0(j, c) - d(j, c))^2 (distances over sqrt(area)), W the
-  // same with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S). Squared, S - W is
-  // -2 sum (d0(i, c) - d0(j, c)) (d(i, c) - d(j, c)): which member is nearer each landmark, on the reference and on
-  // the pose. The sums of absolute differences used before are equal whenever every distance of the pose is beyond
-  // (or short of) both of the reference's: measured on the samba's pose 3 remeshed as the benchmark's seed 4 does
-  // with --edge-jitter 0.3, its feet's distances to the hands all grew, S = W = 0.170, the orientation's vote was
-  // 0.007, and the feet stayed swapped; squared, S = 0.013 against W = 0.009 and the feet swap back.
+  // orientation cannot where it is unclear (a human's feet seen from its head). For pair (i, j), over the members
+  // c of the pairs settled before it, S = sum (d0(i, c) - d(i, c))^2 + (d0(j, c) - d(j, c))^2 (distances over
+  // sqrt(area)), W the same with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S). Squared,
+  // S - W is -2 sum (d0(i, c) - d0(j, c)) (d(i, c) - d(j, c)): which member is nearer each landmark, on the reference
+  // and on the pose; sums of absolute differences tie whenever every distance of the pose is beyond (or short of)
+  // both of the reference's.
   std::vector<bool> tested(nr, false);
   std::vector<const MirrorPair*> settled;
   for (const Test& t : tests) {
@@ -402,28 +422,85 @@ ExtremityMatch match_extremities(const ReferenceExtremities& reference, const Po
     if (tested[i] || tested[j]) continue;
     tested[i] = tested[j] = true;
     // A swap before this test changes the landmarks' assignment, and so the vote; otherwise the one from ordering.
-    double vote = out.mirror_swaps > 0 || std::isnan(t.vote) ? orientation_vote(mp) : t.vote;
+    double vote = swaps > 0 || std::isnan(t.vote) ? orientation_vote(mp) : t.vote;
     double straight = 0.0, swapped = 0.0;
     for (const MirrorPair* other : settled)
-      for (int c : {other->a, other->b}) {
-        const double ric = ref_pair(i, c), rjc = ref_pair(j, c);
-        const double pic = cand_pair(col[i], col[c]), pjc = cand_pair(col[j], col[c]);
-        straight += (ric - pic) * (ric - pic) + (rjc - pjc) * (rjc - pjc);
-        swapped += (ric - pjc) * (ric - pjc) + (rjc - pic) * (rjc - pic);
+      for (int x : {other->a, other->b}) {
+        const double rix = c.ref_pair(i, x), rjx = c.ref_pair(j, x);
+        const double pix = c.cand_pair(col[i], col[x]), pjx = c.cand_pair(col[j], col[x]);
+        straight += (rix - pix) * (rix - pix) + (rjx - pjx) * (rjx - pjx);
+        swapped += (rix - pjx) * (rix - pjx) + (rjx - pix) * (rjx - pix);
       }
     if (straight + swapped > 0.0) vote += kCrossWeight * (swapped - straight) / (swapped + straight);
     if (vote < 0.0) {
       std::swap(col[i], col[j]);
-      ++out.mirror_swaps;
+      ++swaps;
     }
     if (t.settles) settled.push_back(&mp);
   }
+  return swaps;
+}
+
+}  // namespace
+
+int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
+                               const Eigen::MatrixXd& candidate_distance, double max_mismatch,
+                               const std::string& pose_name, std::vector<int>& assignment, double collapse) {
+  std::string failure;
+  const std::optional<int> moves = separate_or_fail(cost, reference_distance, candidate_distance, max_mismatch,
+                                                    pose_name, assignment, collapse, &failure);
+  if (!moves) throw InvalidInput(failure);
+  return *moves;
+}
+
+ExtremityMatchOutcome try_match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose,
+                                            int pose_source, const HarmonicFieldOptions& options, double max_mismatch,
+                                            const std::string& pose_name, int quantiles) {
+  ExtremityMatchOutcome outcome;
+  std::optional<Candidates> c =
+      find_candidates(reference, pose, pose_source, options, quantiles, pose_name, &outcome.failure);
+  if (!c) return outcome;
+  const std::vector<Extremity>& ref_ext = reference.extremities;
+  const int nr = static_cast<int>(ref_ext.size());
+  std::vector<int> col = min_cost_assignment(c->cost);
+  col.resize(nr);
+  ExtremityMatch out;
+  out.max_mismatch = largest_cost(c->cost, col);
+  for (int i = 0; i < nr; ++i)
+    if (c->cost(i, col[i]) > max_mismatch) {
+      std::ostringstream msg;
+      msg << pose_name << ": extremity " << i << " of the reference (vertex " << ref_ext[i].vertex
+          << ") has no counterpart: best relative mismatch " << c->cost(i, col[i]) << " > " << max_mismatch
+          << " (are the poses of one character, and near-isometric?)";
+      outcome.failure = msg.str();
+      return outcome;
+    }
+  // Two extremities on one limb (a pose whose mapped source sat on the back of its head can have both hands'
+  // constraints on one hand; the harmonic function then has no maximum at one of them).
+  const std::optional<int> separated = separate_or_fail(c->cost, c->ref_pair, c->cand_pair, max_mismatch, pose_name,
+                                                        col, kCollapse, &outcome.failure);
+  if (!separated) return outcome;
+  out.separated = *separated;
+  if (out.separated > 0) out.max_mismatch = std::max(out.max_mismatch, largest_cost(c->cost, col));
+  if (resolve_near_ties(ref_ext, *c, max_mismatch, col)) out.max_mismatch = largest_cost(c->cost, col);
+  out.mirror_swaps = settle_mirror_pairs(reference, pose, *c, col);
+  out.vertices.resize(nr);
   for (int i = 0; i < nr; ++i) {
-    out.vertices[i] = cand[col[i]].vertex;
-    out.distance.push_back(std::move(pose_d[col[i]]));
+    out.vertices[i] = c->extremity[col[i]].vertex;
+    out.distance.push_back(std::move(c->distance[col[i]]));
   }
-  out.from_source = std::move(from_source);
-  return out;
+  out.from_source = std::move(c->from_source);
+  outcome.match = std::move(out);
+  return outcome;
+}
+
+ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
+                                 const HarmonicFieldOptions& options, double max_mismatch,
+                                 const std::string& pose_name, int quantiles) {
+  ExtremityMatchOutcome outcome =
+      try_match_extremities(reference, pose, pose_source, options, max_mismatch, pose_name, quantiles);
+  if (!outcome.match) throw InvalidInput(outcome.failure);
+  return std::move(*outcome.match);
 }
 
 }  // namespace hskel

@@ -23,6 +23,7 @@
 
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,9 +109,19 @@ int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixX
                                const Eigen::MatrixXd& candidate_distance, double max_mismatch,
                                const std::string& pose_name, std::vector<int>& assignment, double collapse = 0.5);
 
-// Throws InvalidInput naming `pose_name` when the pose has fewer candidate extremities than the reference, or
-// a pair's cost exceeds max_mismatch (different characters, a merged limb), or two extremities match one limb
-// with no other candidate left (separate_collapsed_matches).
+// The outcome of a matching: the match, or why there is none (naming `pose_name`): the pose has fewer candidate
+// extremities than the reference, or a pair's cost exceeds max_mismatch (different characters, a merged limb, a
+// source mapped elsewhere), or two extremities match one limb with no other candidate left.
+struct ExtremityMatchOutcome {
+  std::optional<ExtremityMatch> match;
+  std::string failure;  // empty when matched
+};
+// Throws InvalidInput only for invalid arguments.
+ExtremityMatchOutcome try_match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose,
+                                            int pose_source, const HarmonicFieldOptions& options, double max_mismatch,
+                                            const std::string& pose_name, int quantiles = 24);
+
+// try_match_extremities that throws InvalidInput with the failure when there is no match.
 ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
                                  const HarmonicFieldOptions& options, double max_mismatch,
                                  const std::string& pose_name, int quantiles = 24);
