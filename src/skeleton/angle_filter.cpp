@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "hskel/skeleton/worst_exiting_bone.h"
+#include "worst_exiting_bone.h"
 
 namespace hskel {
 
@@ -20,8 +20,8 @@ void angle_filter(std::vector<JointSpec>& spec, int N, double threshold, const R
       if (spec[j].removed || spec[j].kind != JointKind::joint || children[j] != 1) continue;
       double smallest = 180.0;
       for (int k = 0; k < N; ++k)
-        smallest = std::min(smallest, bone_angle_degrees(spec[spec[j].parent].position[k], spec[j].position[k],
-                                                         spec[child_of[j]].position[k]));
+        smallest = std::min(smallest, bone_angle_degrees(spec[spec[j].parent].position[k],
+                                                         spec[j].position[k], spec[child_of[j]].position[k]));
       const int g = group_of(j);
       auto it = group_angle.find(g);
       group_angle[g] = it == group_angle.end() ? smallest : std::min(it->second, smallest);
@@ -58,7 +58,9 @@ NumberedJoints number_joints(const std::vector<JointSpec>& spec, int N) {
     J.branch = spec[j].branch;
     J.parent = spec[j].parent >= 0 ? out.index[spec[j].parent] : -1;
     J.isovalue = spec[j].isovalue;
-    J.name = J.kind == JointKind::root ? "root" : std::string(to_string(J.kind)) + "_" + std::to_string(counter[J.kind]++);
+    J.name = J.kind == JointKind::root
+                 ? "root"
+                 : std::string(to_string(J.kind)) + "_" + std::to_string(counter[J.kind]++);
     for (int k = 0; k < N; ++k) out.positions[k].row(out.index[j]) = spec[j].position[k].transpose();
   }
   return out;

@@ -1,7 +1,7 @@
-// Stage 6f of the extraction: the paper's angle filter (paper §3.5): a valence-2 joint whose bones make an angle
-// above the threshold in every pose is no joint (a muscle's bulge, not a bend). The straightest such joint (or
-// symmetric group of joints: a group goes only when every member is straight) is dropped, then the angles are
-// measured again, until none is left above the threshold.
+// Stage 6f of the extraction: the paper's angle filter (paper §3.5): a valence-2 joint whose bones make an
+// angle above the threshold in every pose is no joint (a muscle's bulge, not a bend). The straightest such
+// joint (or symmetric group of joints: a group goes only when every member is straight) is dropped, then the
+// angles are measured again, until none is left above the threshold.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +13,8 @@
 namespace hskel {
 
 // Marks the dropped joints removed and hangs their children from their parents.
-void angle_filter(std::vector<JointSpec>& joints, int num_poses, double threshold_degrees, const Reporter& reporter);
+void angle_filter(std::vector<JointSpec>& joints, int num_poses, double threshold_degrees,
+                  const Reporter& reporter);
 
 // The joints left, numbered in order: names ("root", "joint_0", "tip_3"...), parents, and positions per pose.
 struct NumberedJoints {

@@ -7,12 +7,12 @@
 namespace hskel {
 namespace {
 
-// Symmetric branches' joints share a group id: class x kGroupStride + the joint's uniform index (limb sections'
-// indices lie below 2 kLimbSectionIndex).
+// Symmetric branches' joints share a group id: class x kGroupStride + the joint's uniform index (limb
+// sections' indices lie below 2 kLimbSectionIndex).
 constexpr int kGroupStride = 4 * kLimbSectionIndex;
 
-// The branch's length along its axis (through its isocurves' centres), median over the poses. Its Reeb nodes are
-// saddle vertices on the surface, which on a short belly lie close below the body's axis.
+// The branch's length along its axis (through its isocurves' centres), median over the poses. Its Reeb nodes
+// are saddle vertices on the surface, which on a short belly lie close below the body's axis.
 double axis_length(const PipelinePoses& p, const ReebTrees& trees, int b) {
   std::vector<double> lengths(p.N, 0.0);
   for (int k = 0; k < p.N; ++k) {
@@ -29,7 +29,8 @@ double axis_length(const PipelinePoses& p, const ReebTrees& trees, int b) {
 }
 
 // Positions of branch b's end key nodes in every pose.
-std::vector<Eigen::Vector3d> key_positions(const PipelinePoses& p, const ReebTrees& trees, int b, bool far_end) {
+std::vector<Eigen::Vector3d> key_positions(const PipelinePoses& p, const ReebTrees& trees, int b,
+                                           bool far_end) {
   std::vector<Eigen::Vector3d> out(p.N);
   for (int k = 0; k < p.N; ++k) {
     const auto& nodes = trees.tree[k].branches[b].nodes;
@@ -44,9 +45,10 @@ std::vector<Eigen::Vector3d> centre_at(const PipelinePoses& p, const Correspondi
   return out;
 }
 
-// The far end of branch b: its tip, or its junction at its last Reeb node. A short branch may hold no curve common
-// to every pose: its ends then sit on its key nodes.
-JointSpec branch_end(const PipelinePoses& p, const ReebTrees& trees, const Correspondence& corr, int b, int parent) {
+// The far end of branch b: its tip, or its junction at its last Reeb node. A short branch may hold no curve
+// common to every pose: its ends then sit on its key nodes.
+JointSpec branch_end(const PipelinePoses& p, const ReebTrees& trees, const Correspondence& corr, int b,
+                     int parent) {
   const std::vector<CorrespondingCurve>& curves = corr.branch[b];
   const int T = static_cast<int>(curves.size());
   JointSpec end;
@@ -56,7 +58,8 @@ JointSpec branch_end(const PipelinePoses& p, const ReebTrees& trees, const Corre
     end.kind = JointKind::tip;
     end.t = std::max(0, T - 1);
     end.position = T > 0 ? centre_at(p, curves[T - 1]) : key_positions(p, trees, b, true);
-    end.isovalue = T > 0 ? curves[T - 1].value : trees.graph[p.R].nodes[trees.tree[p.R].branches[b].nodes.back()].value;
+    end.isovalue =
+        T > 0 ? curves[T - 1].value : trees.graph[p.R].nodes[trees.tree[p.R].branches[b].nodes.back()].value;
   } else {
     end.kind = JointKind::junction;
     end.t = T;  // beyond the last isocurve of the branch
@@ -77,13 +80,15 @@ std::vector<std::vector<int>> joint_levels(const std::vector<BranchChain>& chain
       for (int m : c.members) levels[m].push_back(c.levels[t]);
     if (branch_root_joints && trees.tree[p.R].branches[c.members[0]].parent >= 0)
       for (int m : c.members)
-        if (!corr.branch[m].empty() && trees.is_leaf[m]) levels[m].insert(levels[m].begin(), corr.branch[m][0].uniform_index);
+        if (!corr.branch[m].empty() && trees.is_leaf[m])
+          levels[m].insert(levels[m].begin(), corr.branch[m][0].uniform_index);
   }
   return levels;
 }
 
-std::vector<bool> collapse_short_branches(const PipelinePoses& p, const ReebTrees& trees, const Correspondence& corr,
-                                          double junction_merge, const Reporter& reporter) {
+std::vector<bool> collapse_short_branches(const PipelinePoses& p, const ReebTrees& trees,
+                                          const Correspondence& corr, double junction_merge,
+                                          const Reporter& reporter) {
   const int NB = static_cast<int>(corr.branch.size());
   const std::vector<SkeletonBranch>& branches = trees.tree[p.R].branches;
   std::vector<bool> collapsed(NB, false);
@@ -91,7 +96,8 @@ std::vector<bool> collapse_short_branches(const PipelinePoses& p, const ReebTree
   for (int b = 0; b < NB; ++b) {
     const int parent = branches[b].parent;
     if (parent < 0 || trees.is_leaf[b]) continue;
-    int from = parent;  // the branch whose end b's near junction is once the collapsed branches are one junction
+    int from =
+        parent;  // the branch whose end b's near junction is once the collapsed branches are one junction
     double above = 0.0;
     while (collapsed[from]) above += branch_length[from], from = branches[from].parent;
     if (corr.branch[from].empty()) continue;
@@ -100,8 +106,8 @@ std::vector<bool> collapse_short_branches(const PipelinePoses& p, const ReebTree
     const double radius = corr.branch[from].back().curve[p.R]->length / (2.0 * M_PI);
     collapsed[b] = length < junction_merge * radius;
     if (collapsed[b])
-      reporter.debug("branch " + std::to_string(b) + " collapsed: its junctions are " + std::to_string(length) +
-                     " apart, body radius " + std::to_string(radius));
+      reporter.debug("branch " + std::to_string(b) + " collapsed: its junctions are " +
+                     std::to_string(length) + " apart, body radius " + std::to_string(radius));
   }
   return collapsed;
 }

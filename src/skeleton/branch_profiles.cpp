@@ -1,12 +1,11 @@
 #include "branch_profiles.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "hskel/skeleton/end_margins.h"
+#include "end_margins.h"
 
 namespace hskel {
 namespace {
@@ -53,11 +52,12 @@ std::vector<double> curvature_change(const PipelinePoses& p, const std::vector<C
   return D;
 }
 
-// A at every curve of a branch, before smoothing, in degrees: windows of articulation_window local radii before and
-// after the curve; on a limb the window after it (towards the tip) may be as short as articulation_tip_window of that.
+// A at every curve of a branch, before smoothing, in degrees: windows of articulation_window local radii
+// before and after the curve; on a limb the window after it (towards the tip) may be as short as
+// articulation_tip_window of that.
 std::vector<double> articulation_change(const PipelinePoses& p, const std::vector<CorrespondingCurve>& curves,
-                                        const std::vector<double>& arc, const std::vector<double>& radius, bool limb,
-                                        const ExtractOptions::Score& o) {
+                                        const std::vector<double>& arc, const std::vector<double>& radius,
+                                        bool limb, const ExtractOptions::Score& o) {
   const int T = static_cast<int>(curves.size());
   std::vector<double> A(T, 0.0);
   auto centre = [&](int k, int u) { return curves[u].curve[k]->center; };
@@ -68,11 +68,13 @@ std::vector<double> articulation_change(const PipelinePoses& p, const std::vecto
     while (lo > 0 && arc[t] - arc[lo] < w) --lo;
     while (hi < T - 1 && arc[hi] - arc[t] < w) ++hi;
     if (arc[t] - arc[lo] < w || arc[hi] - arc[t] < after_fraction * w) continue;
-    const Eigen::Vector3d before0 = centre(p.R, t) - centre(p.R, lo), after0 = centre(p.R, hi) - centre(p.R, t);
+    const Eigen::Vector3d before0 = centre(p.R, t) - centre(p.R, lo),
+                          after0 = centre(p.R, hi) - centre(p.R, t);
     for (int k = 0; k < p.N; ++k) {
       if (k == p.R) continue;
       const Eigen::Vector3d beforek = centre(k, t) - centre(k, lo), afterk = centre(k, hi) - centre(k, t);
-      if (before0.norm() == 0.0 || beforek.norm() == 0.0 || after0.norm() == 0.0 || afterk.norm() == 0.0) continue;
+      if (before0.norm() == 0.0 || beforek.norm() == 0.0 || after0.norm() == 0.0 || afterk.norm() == 0.0)
+        continue;
       const Eigen::Vector3d aligned = Eigen::Quaterniond::FromTwoVectors(before0, beforek) * after0;
       const double c = aligned.normalized().dot(afterk.normalized());
       A[t] = std::max(A[t], std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);

@@ -1,4 +1,4 @@
-#include "hskel/skeleton/correct_source_side.h"
+#include "correct_source_side.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,8 +11,8 @@
 namespace hskel {
 namespace {
 
-// A pose's isocurve on a shifted level must match ∫K dl better by this factor per level of shift: the same level is
-// preferred.
+// A pose's isocurve on a shifted level must match ∫K dl better by this factor per level of shift: the same
+// level is preferred.
 constexpr double kLevelShiftPenalty = 0.1;
 
 // Interior isocurve nodes of a branch that lie on uniform levels: uniform index -> node.
@@ -28,7 +28,8 @@ std::map<int, int> uniform_nodes(const ReebGraph& g, const SkeletonBranch& b) {
 }
 
 // The reference's isocurves of branch b on uniform levels that have a counterpart in every pose.
-std::vector<CorrespondingCurve> branch_isocurves(const PipelinePoses& p, const ReebTrees& trees, int b, int window) {
+std::vector<CorrespondingCurve> branch_isocurves(const PipelinePoses& p, const ReebTrees& trees, int b,
+                                                 int window) {
   const int N = p.N, R = p.R;
   std::vector<std::map<int, int>> un(N);
   for (int k = 0; k < N; ++k) un[k] = uniform_nodes(trees.graph[k], trees.tree[k].branches[b]);
@@ -58,16 +59,17 @@ std::vector<CorrespondingCurve> branch_isocurves(const PipelinePoses& p, const R
   return out;
 }
 
-// Symmetric leaf branches: their extremities share a symmetry group (a twin pair, or with distance groups an equal
-// geodesic distance to the source) AND are mirror twins, with near-equal distance descriptors on the reference. The
-// distance to the source alone groups a horse's tail with its hind legs.
-std::vector<int> symmetry_classes(const HarmonicFields& fields, const ReebTrees& trees, double mirror_tolerance,
-                                  const Reporter& reporter) {
+// Symmetric leaf branches: their extremities share a symmetry group (a twin pair, or with distance groups an
+// equal geodesic distance to the source) AND are mirror twins, with near-equal distance descriptors on the
+// reference. The distance to the source alone groups a horse's tail with its hind legs.
+std::vector<int> symmetry_classes(const HarmonicFields& fields, const ReebTrees& trees,
+                                  double mirror_tolerance, const Reporter& reporter) {
   const int NB = static_cast<int>(trees.branches.size());
   std::vector<int> cls_of(NB, -1);
   std::map<int, std::vector<int>> by_group;
   for (int b = 0; b < NB; ++b)
-    if (trees.branches[b].size() == 1) by_group[fields.constraints[trees.branches[b][0]].symmetry_group].push_back(b);
+    if (trees.branches[b].size() == 1)
+      by_group[fields.constraints[trees.branches[b][0]].symmetry_group].push_back(b);
   int next = 0;
   for (const auto& [g, members] : by_group) {
     std::vector<int> firsts;  // first member of each class of this group
@@ -90,12 +92,14 @@ std::vector<int> symmetry_classes(const HarmonicFields& fields, const ReebTrees&
 
 }  // namespace
 
-Correspondence correspond_isocurves(const PipelinePoses& p, const HarmonicFields& fields, const ReebTrees& trees,
-                                    const ExtractOptions& options, const Reporter& reporter) {
+Correspondence correspond_isocurves(const PipelinePoses& p, const HarmonicFields& fields,
+                                    const ReebTrees& trees, const ExtractOptions& options,
+                                    const Reporter& reporter) {
   const int NB = static_cast<int>(trees.branches.size());
   Correspondence out;
   out.branch.resize(NB);
-  for (int b = 0; b < NB; ++b) out.branch[b] = branch_isocurves(p, trees, b, options.correspondence.curvature_window);
+  for (int b = 0; b < NB; ++b)
+    out.branch[b] = branch_isocurves(p, trees, b, options.correspondence.curvature_window);
   out.symmetry_class = symmetry_classes(fields, trees, options.constraints.mirror_tolerance, reporter);
   out.limb.assign(NB, false);
   out.sections.resize(NB);

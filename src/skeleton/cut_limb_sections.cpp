@@ -6,7 +6,7 @@
 #include <string>
 
 #include "hskel/core/parallel_for.h"
-#include "hskel/skeleton/limb_sections.h"
+#include "limb_sections.h"
 
 namespace hskel {
 namespace {
@@ -19,9 +19,10 @@ constexpr int kSectionLengthReach = 2;
 constexpr int kLeastLimbSections = 3;
 
 // The split saddle's distance from limb b's tip on pose k: the largest from the tip on the limb's loop of f
-// limb_saddle_offset level spacings past the split saddle's value, or on its first corresponding isocurve. A limb
-// whose branch of f is too short to hold an isocurve common to every pose (a short arm splitting off near its hand)
-// borrows the distance from a mirror twin: twins' sections share distances. NaN when neither has isocurves.
+// limb_saddle_offset level spacings past the split saddle's value, or on its first corresponding isocurve. A
+// limb whose branch of f is too short to hold an isocurve common to every pose (a short arm splitting off
+// near its hand) borrows the distance from a mirror twin: twins' sections share distances. NaN when neither
+// has isocurves.
 double saddle_distance(const PipelinePoses& p, const HarmonicFields& fields, const ReebTrees& trees,
                        const Correspondence& corr, const ExtractOptions& options, int k, int b) {
   const int NB = static_cast<int>(corr.branch.size());
@@ -34,13 +35,14 @@ double saddle_distance(const PipelinePoses& p, const HarmonicFields& fields, con
   const Isocurve& first = *corr.branch[from][0].curve[k];
   if (options.correspondence.limb_saddle_offset > 0.0) {
     const ReebGraph& g = trees.graph[k];
-    const double value = g.nodes[trees.tree[k].branches[from].nodes.front()].value +
-                         options.correspondence.limb_saddle_offset * (g.max_value - g.min_value) /
-                             options.reeb.num_levels;
+    const double value =
+        g.nodes[trees.tree[k].branches[from].nodes.front()].value +
+        options.correspondence.limb_saddle_offset * (g.max_value - g.min_value) / options.reeb.num_levels;
     const std::vector<Isocurve> loops = level_set(*p.mesh[k], fields.f[k], value);
     const Isocurve* loop = nullptr;  // the limb's: nearest its first isocurve
     for (const Isocurve& c : loops)
-      if (!loop || (c.center - first.center).squaredNorm() < (loop->center - first.center).squaredNorm()) loop = &c;
+      if (!loop || (c.center - first.center).squaredNorm() < (loop->center - first.center).squaredNorm())
+        loop = &c;
     if (loop) return field_on_curve(*p.mesh[k], d, *loop).max;
   }
   return field_on_curve(*p.mesh[k], d, first).max;
@@ -62,8 +64,8 @@ double median_saddle_distance(const PipelinePoses& p, const HarmonicFields& fiel
 
 // Limb b's corresponding sections, from the body to its cap, replacing its isocurves of f; false (and nothing
 // changed) when it has too few.
-bool use_sections(const PipelinePoses& p, const HarmonicFields& fields, int b, double step, Correspondence& corr,
-                  const Reporter& reporter) {
+bool use_sections(const PipelinePoses& p, const HarmonicFields& fields, int b, double step,
+                  Correspondence& corr, const Reporter& reporter) {
   const std::vector<std::vector<Isocurve>>& sections = corr.sections[b];
   size_t count = sections[p.R].size();
   for (int k = 0; k < p.N; ++k) count = std::min(count, sections[k].size());
@@ -80,8 +82,8 @@ bool use_sections(const PipelinePoses& p, const HarmonicFields& fields, int b, d
     for (int k = 0; k < p.N; ++k) c.curve.push_back(&sections[k][j]);
     cs.push_back(std::move(c));
   }
-  reporter.debug("branch " + std::to_string(b) + ": " + std::to_string(cs.size()) + " limb sections replace " +
-                 std::to_string(corr.branch[b].size()) + " isocurves of f");
+  reporter.debug("branch " + std::to_string(b) + ": " + std::to_string(cs.size()) +
+                 " limb sections replace " + std::to_string(corr.branch[b].size()) + " isocurves of f");
   corr.branch[b] = std::move(cs);
   corr.limb[b] = true;
   return true;
@@ -102,27 +104,30 @@ void cut_limb_sections(const PipelinePoses& p, const HarmonicFields& fields, con
     const double d = median_saddle_distance(p, fields, trees, corr, options, b);
     at_saddle[b] = std::isfinite(d) ? static_cast<int>(std::floor(d / step)) : 0;
   }
-  // Past the saddle while the limb stays a limb: the sections' lengths first (up to kSectionLengthReach times the
-  // saddle's distance), for limb_section_ends, then the sections themselves up to each pose's end only, which bounds
-  // the memory held.
+  // Past the saddle while the limb stays a limb: the sections' lengths first (up to kSectionLengthReach times
+  // the saddle's distance), for limb_section_ends, then the sections themselves up to each pose's end only,
+  // which bounds the memory held.
   std::vector<std::vector<Isocurve>> source_sections(N);
   std::vector<std::vector<std::vector<double>>> lengths(NB, std::vector<std::vector<double>>(N));
   parallel_for(N, options.threads, [&](int k) {
     for (int b : limbs)
-      for (const Isocurve& c : limb_sections(*p.mesh[k], fields.extremity_distance(k, trees.branches[b][0]), step,
-                                             kSectionLengthReach * at_saddle[b]))
+      for (const Isocurve& c : limb_sections(*p.mesh[k], fields.extremity_distance(k, trees.branches[b][0]),
+                                             step, kSectionLengthReach * at_saddle[b]))
         lengths[b][k].push_back(c.length);
-    source_sections[k] = limb_sections(*p.mesh[k], fields.source_distance(k), step,
-                                       static_cast<int>(kSourceCapDepth / options.correspondence.limb_section_step));
+    source_sections[k] =
+        limb_sections(*p.mesh[k], fields.source_distance(k), step,
+                      static_cast<int>(kSourceCapDepth / options.correspondence.limb_section_step));
   });
   std::vector<std::vector<int>> ends(NB);
   for (int b : limbs)
-    ends[b] = limb_section_ends(lengths[b], std::vector<int>(N, at_saddle[b]), options.correspondence.limb_growth);
+    ends[b] =
+        limb_section_ends(lengths[b], std::vector<int>(N, at_saddle[b]), options.correspondence.limb_growth);
   lengths.clear();
   parallel_for(N, options.threads, [&](int k) {
     for (int b : limbs)
-      corr.sections[b][k] = limb_sections(*p.mesh[k], fields.extremity_distance(k, trees.branches[b][0]), step,
-                                          ends[b][k], trees.smoothed_H[k], p.geo[k].ops.gaussian_curvature);
+      corr.sections[b][k] =
+          limb_sections(*p.mesh[k], fields.extremity_distance(k, trees.branches[b][0]), step, ends[b][k],
+                        trees.smoothed_H[k], p.geo[k].ops.gaussian_curvature);
   });
   for (int b : limbs) use_sections(p, fields, b, step, corr, reporter);
   const int cap = cap_section(source_sections[p.R], step);

@@ -7,8 +7,8 @@
 namespace hskel {
 namespace {
 
-BranchChain make_chain(const PipelinePoses& p, const Correspondence& corr, const std::vector<BranchProfile>& profiles,
-                       std::vector<int> members) {
+BranchChain make_chain(const PipelinePoses& p, const Correspondence& corr,
+                       const std::vector<BranchProfile>& profiles, std::vector<int> members) {
   BranchChain ch;
   ch.members = std::move(members);
   ch.limb = corr.limb[ch.members[0]];
@@ -29,7 +29,8 @@ BranchChain make_chain(const PipelinePoses& p, const Correspondence& corr, const
   }
   for (const auto& [u, d] : combined)
     if (count[u] == static_cast<int>(ch.members.size()))
-      ch.levels.push_back(u), ch.score.push_back(d), ch.arc.push_back(arc_of[u]), ch.allowed.push_back(ok[u] == count[u]);
+      ch.levels.push_back(u), ch.score.push_back(d), ch.arc.push_back(arc_of[u]),
+          ch.allowed.push_back(ok[u] == count[u]);
   const std::vector<CorrespondingCurve>& first = corr.branch[ch.members[0]];
   for (int u : ch.levels) ch.radius.push_back(first[t_of[0].at(u)].curve[p.R]->length / (2.0 * M_PI));
   for (size_t i = 0; i < ch.members.size(); ++i)

@@ -1,4 +1,4 @@
-#include "hskel/skeleton/drop_rigid_joints.h"
+#include "drop_rigid_joints.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

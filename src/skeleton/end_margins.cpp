@@ -1,4 +1,4 @@
-#include "hskel/skeleton/end_margins.h"
+#include "end_margins.h"
 
 #include <algorithm>
 #include <cmath>

@@ -44,7 +44,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (reference < 0) return fail("reference must be >= 0");
   if (threads < 0) return fail("threads must be >= 0 (0: all cores)");
   for (int v : source.pose_sources)
-    if (v < -1) return fail("source.pose_sources: a vertex index must be >= 0, or -1 to map it from the reference");
+    if (v < -1)
+      return fail("source.pose_sources: a vertex index must be >= 0, or -1 to map it from the reference");
 
   const auto& c = constraints;
   if (!(c.max_extremity_mismatch > 0.0)) return fail("constraints.max_extremity_mismatch must be > 0");
@@ -62,9 +63,11 @@ bool ExtractOptions::is_valid(std::string* why) const {
 
   const auto& s = score;
   if (s.curvature_outlier_poses < 0) return fail("score.curvature_outlier_poses must be >= 0");
-  if (!finite_at_least(s.curvature_smoothing, 0.0)) return fail("score.curvature_smoothing must be finite and >= 0");
+  if (!finite_at_least(s.curvature_smoothing, 0.0))
+    return fail("score.curvature_smoothing must be finite and >= 0");
   if (!finite_at_least(s.smoothing, 0.0)) return fail("score.smoothing must be finite and >= 0");
-  if (!finite_at_least(s.articulation_weight, 0.0)) return fail("score.articulation_weight must be finite and >= 0");
+  if (!finite_at_least(s.articulation_weight, 0.0))
+    return fail("score.articulation_weight must be finite and >= 0");
   if (!(s.articulation_window > 0.0) || !(s.articulation_scale_degrees > 0.0))
     return fail("score.articulation_window and score.articulation_scale_degrees must be > 0");
   if (!(s.articulation_tip_window > 0.0 && s.articulation_tip_window <= 1.0))
@@ -72,7 +75,8 @@ bool ExtractOptions::is_valid(std::string* why) const {
   if (!finite_at_least(s.end_margin, 0.0)) return fail("score.end_margin must be finite and >= 0");
   if (!(s.end_margin_taper >= 0.0 && s.end_margin_taper <= s.end_margin))
     return fail("score.end_margin_taper must be in [0, score.end_margin]");
-  if (!finite_at_least(s.pointed_tip_ratio, 0.0)) return fail("score.pointed_tip_ratio must be finite and >= 0");
+  if (!finite_at_least(s.pointed_tip_ratio, 0.0))
+    return fail("score.pointed_tip_ratio must be finite and >= 0");
 
   if (!(detection.suppression > 0.0)) return fail("detection.suppression must be > 0");
   if (!finite_at_least(detection.threshold, 0.0)) return fail("detection.threshold must be >= 0");
@@ -82,8 +86,10 @@ bool ExtractOptions::is_valid(std::string* why) const {
     return fail("placement.plateau_fraction must be in [0, 1)");
   if (!finite_at_least(p.kink_reach, 0.0) || !finite_at_least(p.chain_reach, 0.0))
     return fail("placement.kink_reach and placement.chain_reach must be >= 0");
-  if (!finite_at_least(p.bone_exit_radii, 0.0)) return fail("placement.bone_exit_radii must be finite and >= 0");
-  if (!finite_at_least(p.bone_exit_split_radii, 0.0)) return fail("placement.bone_exit_split_radii must be >= 0");
+  if (!finite_at_least(p.bone_exit_radii, 0.0))
+    return fail("placement.bone_exit_radii must be finite and >= 0");
+  if (!finite_at_least(p.bone_exit_split_radii, 0.0))
+    return fail("placement.bone_exit_split_radii must be >= 0");
   if (!(p.bone_exit_bend_range_degrees >= 0.0 && p.bone_exit_bend_range_degrees <= 180.0))
     return fail("placement.bone_exit_bend_range_degrees must be in [0, 180]");
   if (!(p.rigid_bend_degrees >= 0.0 && p.rigid_bend_degrees <= 180.0))

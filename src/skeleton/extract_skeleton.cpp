@@ -1,4 +1,5 @@
-// The extraction's driver: the method's stages in order (docs/pipeline.md), each in its own file pair beside this one.
+// The extraction's driver: the method's stages in order (docs/pipeline.md), each in its own file pair beside
+// this one.
 #include "hskel/skeleton/extract_skeleton.h"
 
 #include <chrono>
@@ -22,11 +23,14 @@ namespace hskel {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // What the result reports of stages 1-5 besides the joints.
 void report_stages(const PoseSources& sources, HarmonicFields& fields, ReebTrees& trees,
-                   const std::vector<BranchProfile>& profiles, const Correspondence& corr, int R, ExtractResult& res) {
+                   const std::vector<BranchProfile>& profiles, const Correspondence& corr, int R,
+                   ExtractResult& res) {
   res.source_choice = sources.choice;
   res.constraints = fields.constraints;
   res.poses.resize(fields.pose.size());
@@ -50,23 +54,28 @@ void report_stages(const PoseSources& sources, HarmonicFields& fields, ReebTrees
   for (size_t b = 0; b < profiles.size(); ++b)
     for (size_t t = 0; t < corr.branch[b].size(); ++t)
       res.branch_profile[b].push_back({corr.branch[b][t].value, profiles[b].arc[t], profiles[b].D[t],
-                                       profiles[b].A[t], profiles[b].score[t], corr.branch[b][t].curve[R]->center});
+                                       profiles[b].A[t], profiles[b].score[t],
+                                       corr.branch[b][t].curve[R]->center});
 }
 
 }  // namespace
 
 const char* to_string(JointKind kind) {
   switch (kind) {
-    case JointKind::root: return "root";
-    case JointKind::junction: return "junction";
-    case JointKind::joint: return "joint";
-    case JointKind::tip: return "tip";
+    case JointKind::root:
+      return "root";
+    case JointKind::junction:
+      return "junction";
+    case JointKind::joint:
+      return "joint";
+    case JointKind::tip:
+      return "tip";
   }
   return "unknown";
 }
 
-ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex, const ExtractOptions& options,
-                               const Reporter& reporter) {
+ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source_vertex,
+                               const ExtractOptions& options, const Reporter& reporter) {
   const int reference_source = validate_extraction(poses, source_vertex, options);
   const auto t_total = Clock::now();
   ExtractResult res;
@@ -99,16 +108,15 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   const Correspondence corr = correspond_isocurves(p, fields, trees, options, reporter);
   fields.release_distances();
 
-  // 6. Joints: the branch profiles, the paper's maxima placed by the passes, the joint tree with its junctions,
-  // the angle filter.
+  // 6. Joints: the branch profiles, the paper's maxima placed by the passes, the joint tree with its
+  // junctions, the angle filter.
   const std::vector<BranchProfile> profiles = branch_profiles(p, corr, options.score);
   std::vector<BranchChain> chains = branch_chains(p, corr, profiles);
   const auto passes = placement_passes(options.placement);
   for (BranchChain& chain : chains) detect_and_place(chain, passes, options.detection, p.N, reporter);
-  JointLayout layout =
-      assemble_joints(p, trees, corr, joint_levels(chains, p, corr, trees, options.topology.branch_root_joints),
-                      collapse_short_branches(p, trees, corr, options.topology.junction_merge, reporter),
-                      options.topology);
+  JointLayout layout = assemble_joints(
+      p, trees, corr, joint_levels(chains, p, corr, trees, options.topology.branch_root_joints),
+      collapse_short_branches(p, trees, corr, options.topology.junction_merge, reporter), options.topology);
   place_junctions(layout, p, trees, corr, profiles, options.topology.junction_reach);
   angle_filter(layout.joints, p.N, options.topology.angle_threshold_degrees, reporter);
   NumberedJoints numbered = number_joints(layout.joints, p.N);

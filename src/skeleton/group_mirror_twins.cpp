@@ -1,4 +1,4 @@
-#include "hskel/skeleton/group_mirror_twins.h"
+#include "group_mirror_twins.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,23 +3,24 @@
 #include <algorithm>
 #include <string>
 
+#include "correct_source_side.h"
+#include "group_mirror_twins.h"
 #include "hskel/core/error.h"
 #include "hskel/core/parallel_for.h"
-#include "hskel/skeleton/correct_source_side.h"
-#include "hskel/skeleton/group_mirror_twins.h"
 
 namespace hskel {
 namespace {
 
 // The reference's extremities (persistent maxima of its Poisson field) and their symmetry groups, and the
 // reference side of the matching.
-void reference_constraints(const PipelinePoses& p, int source, const ExtractOptions& options, HarmonicFields& out,
-                           const Reporter& reporter) {
+void reference_constraints(const PipelinePoses& p, int source, const ExtractOptions& options,
+                           HarmonicFields& out, const Reporter& reporter) {
   const PoseGeometry& ref = p.geo[p.R];
   const HarmonicFieldOptions& h = options.constraints.harmonic;
   {
     const Eigen::VectorXd poisson = poisson_field(p.reference(), ref.ops, source, h);
-    out.constraints = find_extremities(p.reference(), ref.ops, poisson, source, ref.geodesic->distance({source}), h);
+    out.constraints =
+        find_extremities(p.reference(), ref.ops, poisson, source, ref.geodesic->distance({source}), h);
   }
   if (out.constraints.empty()) throw InvalidInput("the reference pose has no extremity");
   // The extremities' distance fields on the reference: the twin grouping's descriptors, then the matching's.
@@ -35,15 +36,15 @@ void reference_constraints(const PipelinePoses& p, int source, const ExtractOpti
   }
   int groups = 0;
   for (const auto& e : out.constraints) groups = std::max(groups, e.symmetry_group + 1);
-  reporter.info("reference: " + std::to_string(out.constraints.size()) + " extremities in " + std::to_string(groups) +
-                " symmetry groups");
+  reporter.info("reference: " + std::to_string(out.constraints.size()) + " extremities in " +
+                std::to_string(groups) + " symmetry groups");
   out.reference = reference_extremities(ref, source, out.constraints, options.source.map.quantiles,
                                         options.constraints.mirror_tolerance, std::move(fields));
 }
 
-// Matches a pose of its own triangulation to the reference's extremities, mapping its source again from more samples
-// when they do not match from the mapped one (an expected outcome for a source mapped to the wrong place), and moving
-// a mapped source that reads the mirror pairs the other way round to the reference's side.
+// Matches a pose of its own triangulation to the reference's extremities, mapping its source again from more
+// samples when they do not match from the mapped one (an expected outcome for a source mapped to the wrong
+// place), and moving a mapped source that reads the mirror pairs the other way round to the reference's side.
 void match_pose(const PipelinePoses& p, int k, const HarmonicFields& fields, const SourceMapper& mapper,
                 const SourceMapper& remapper, const ExtractOptions& options, PoseConstraints& pc) {
   const ReferenceExtremities& ref_ext = fields.reference;
@@ -55,14 +56,16 @@ void match_pose(const PipelinePoses& p, int k, const HarmonicFields& fields, con
   };
   ExtremityMatchOutcome first = attempt(pc.source.vertex);
   if (!first.match) {
-    if (pc.source.method != SourceMethod::descriptor || !options.source.retry) throw InvalidInput(first.failure);
+    if (pc.source.method != SourceMethod::descriptor || !options.source.retry)
+      throw InvalidInput(first.failure);
     const SourceMatch remapped = remapper.map(geo);
     ExtremityMatchOutcome second = attempt(remapped.vertex);
     if (!second.match)
-      throw InvalidInput(first.failure + "; its source (vertex " + std::to_string(pc.source.vertex) +
-                         ", mapped with descriptor error " + std::to_string(pc.source.error) +
-                         ") may be off, and mapped again (vertex " + std::to_string(remapped.vertex) +
-                         ") the extremities did not match either: give this pose's source with --pose-sources");
+      throw InvalidInput(
+          first.failure + "; its source (vertex " + std::to_string(pc.source.vertex) +
+          ", mapped with descriptor error " + std::to_string(pc.source.error) +
+          ") may be off, and mapped again (vertex " + std::to_string(remapped.vertex) +
+          ") the extremities did not match either: give this pose's source with --pose-sources");
     pc.remapped_from = pc.source.vertex;
     pc.source.vertex = remapped.vertex;
     pc.source.error = remapped.descriptor_error;
@@ -121,15 +124,17 @@ void report_constraints(const std::vector<PoseConstraints>& poses, const Extract
                     std::to_string(pc.source.vertex) + " (largest mismatch " +
                     std::to_string(pc.extremity_mismatch) + "); check it, or give it with --pose-sources");
     if (pc.moved_from >= 0)
-      reporter.warn(pose_name(k) + ": the mapped source (vertex " + std::to_string(pc.moved_from) +
-                    ") saw the mirror pairs of extremities the other way round from the reference's; moved to vertex " +
-                    std::to_string(pc.source.vertex) + " on the reference's side");
+      reporter.warn(
+          pose_name(k) + ": the mapped source (vertex " + std::to_string(pc.moved_from) +
+          ") saw the mirror pairs of extremities the other way round from the reference's; moved to vertex " +
+          std::to_string(pc.source.vertex) + " on the reference's side");
     if (pc.mirror_swaps > 0)
       reporter.debug(pose_name(k) + ": " + std::to_string(pc.mirror_swaps) + " mirror pair(s) swapped");
     if (pc.separated > 0)
-      reporter.warn(pose_name(k) + ": " + std::to_string(pc.separated) +
-                    " extremity(ies) matched to a limb another one had taken were moved to another candidate; if "
-                    "the skeleton looks wrong there, check this pose's source (--pose-sources)");
+      reporter.warn(
+          pose_name(k) + ": " + std::to_string(pc.separated) +
+          " extremity(ies) matched to a limb another one had taken were moved to another candidate; if "
+          "the skeleton looks wrong there, check this pose's source (--pose-sources)");
     if (pc.excluded_vertices > 0)
       reporter.warn(pose_name(k) + ": " + std::to_string(pc.excluded_vertices) +
                     " vertices on other components (small shells) are left out of the skeleton");
@@ -150,8 +155,8 @@ void HarmonicFields::release_distances() {
   for (auto& pc : pose) pc.match.distance.clear(), pc.match.from_source.resize(0);
 }
 
-HarmonicFields harmonic_fields(const PipelinePoses& p, const PoseSources& sources, const ExtractOptions& options,
-                               const Reporter& reporter) {
+HarmonicFields harmonic_fields(const PipelinePoses& p, const PoseSources& sources,
+                               const ExtractOptions& options, const Reporter& reporter) {
   HarmonicFields out;
   out.reference_pose = p.R;
   reference_constraints(p, sources.reference_source, options, out, reporter);
@@ -167,8 +172,8 @@ HarmonicFields harmonic_fields(const PipelinePoses& p, const PoseSources& source
     constrain_pose(p, k, out, sources.mapper, remapper, options, pc);
     std::vector<Extremity> cons = out.constraints;
     for (size_t i = 0; i < cons.size(); ++i) cons[i].vertex = pc.extremity_vertices[i];
-    out.f[k] = harmonic_function(*p.mesh[k], p.geo[k].ops.L, pc.source.vertex, cons, options.constraints.harmonic,
-                                 &p.geo[k].ops.elimination_order);
+    out.f[k] = harmonic_function(*p.mesh[k], p.geo[k].ops.L, pc.source.vertex, cons,
+                                 options.constraints.harmonic, &p.geo[k].ops.elimination_order);
   });
   report_constraints(out.pose, options, reporter);
   return out;

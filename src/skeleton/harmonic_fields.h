@@ -1,10 +1,11 @@
-// Stages 2-3 of the extraction: the reference's boundary constraints, the same on every pose, and the harmonic
-// function of every pose (paper §3.3, SPEC stages 2-3). The reference's extremities are the persistent maxima of
-// its Poisson field, grouped by symmetry (mirror twins, group_mirror_twins.h, or the paper's distance groups); each
-// pose's are matched to them (match_extremities.h). A pose with the reference's connectivity takes them by index but
-// measures its own distances, as a pose of its own triangulation does: the fast path must give the general path's
-// answer. A pose whose extremities do not match from its mapped source has it mapped again (source.retry), and a
-// mapped source on the wrong side of the symmetry plane moves to the reference's side (source.correct_side).
+// Stages 2-3 of the extraction: the reference's boundary constraints, the same on every pose, and the
+// harmonic function of every pose (paper §3.3, SPEC stages 2-3). The reference's extremities are the
+// persistent maxima of its Poisson field, grouped by symmetry (mirror twins, group_mirror_twins.h, or the
+// paper's distance groups); each pose's are matched to them (match_extremities.h). A pose with the
+// reference's connectivity takes them by index but measures its own distances, as a pose of its own
+// triangulation does: the fast path must give the general path's answer. A pose whose extremities do not
+// match from its mapped source has it mapped again (source.retry), and a mapped source on the wrong side of
+// the symmetry plane moves to the reference's side (source.correct_side).
 #pragma once
 
 #include <Eigen/Core>
@@ -12,8 +13,8 @@
 
 #include "hskel/core/reporter.h"
 #include "hskel/harmonic/harmonic_field.h"
-#include "hskel/skeleton/match_extremities.h"
 #include "map_pose_sources.h"
+#include "match_extremities.h"
 #include "pipeline.h"
 
 namespace hskel {
@@ -44,9 +45,9 @@ struct HarmonicFields {
   void release_distances();  // the later stages need none
 };
 
-// Throws InvalidInput when the reference has no extremity or a pose's extremities cannot be matched (the message
-// names the pose), SolverFailure.
-HarmonicFields harmonic_fields(const PipelinePoses& poses, const PoseSources& sources, const ExtractOptions& options,
-                               const Reporter& reporter);
+// Throws InvalidInput when the reference has no extremity or a pose's extremities cannot be matched (the
+// message names the pose), SolverFailure.
+HarmonicFields harmonic_fields(const PipelinePoses& poses, const PoseSources& sources,
+                               const ExtractOptions& options, const Reporter& reporter);
 
 }  // namespace hskel

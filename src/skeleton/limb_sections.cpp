@@ -1,4 +1,4 @@
-#include "hskel/skeleton/limb_sections.h"
+#include "limb_sections.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@ namespace hskel {
 namespace {
 
 // The reference's source: as given, or chosen on its surface.
-int reference_source_of(const PipelinePoses& p, int given, const MapSourceOptions& options, std::string* choice,
-                        const Reporter& reporter) {
+int reference_source_of(const PipelinePoses& p, int given, const MapSourceOptions& options,
+                        std::string* choice, const Reporter& reporter) {
   if (given >= 0) return given;
   const AutoSource a = choose_source(p.geo[p.R], options);
   *choice = a.reason;
@@ -23,7 +23,8 @@ PoseSources map_pose_sources(const PipelinePoses& p, int reference_source, const
   const int source = reference_source_of(p, reference_source, options.source.map, &choice, reporter);
   if (p.reference().vertex_component()[source] != p.geo[p.R].component)
     reporter.warn("the source vertex is not on the reference's largest component");
-  PoseSources out{source, choice, std::vector<PoseSource>(p.N), SourceMapper(p.geo[p.R], source, options.source.map)};
+  PoseSources out{source, choice, std::vector<PoseSource>(p.N),
+                  SourceMapper(p.geo[p.R], source, options.source.map)};
   const std::vector<int>& given = options.source.pose_sources;
   parallel_for(p.N, options.threads, [&](int k) {
     PoseSource& ps = out.pose[k];

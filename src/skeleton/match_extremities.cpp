@@ -1,7 +1,6 @@
-#include "hskel/skeleton/match_extremities.h"
+#include "match_extremities.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -13,11 +12,11 @@
 #include <string>
 #include <utility>
 
+#include "group_mirror_twins.h"
 #include "hskel/core/assignment.h"
 #include "hskel/core/error.h"
 #include "hskel/geometry/gradient.h"
 #include "hskel/geometry/vertex_normals.h"
-#include "hskel/skeleton/group_mirror_twins.h"
 
 namespace hskel {
 
@@ -25,7 +24,8 @@ namespace {
 
 // Per face, A_f n_f . (grad d_a x grad d_b): the pair's orientation field, read by orientation_in_balls from
 // any landmark.
-Eigen::VectorXd orientation_field(const PoseGeometry& g, const Eigen::VectorXd& da, const Eigen::VectorXd& db) {
+Eigen::VectorXd orientation_field(const PoseGeometry& g, const Eigen::VectorXd& da,
+                                  const Eigen::VectorXd& db) {
   const Mesh& m = *g.mesh;
   auto finite = [](double x) { return std::isfinite(x) ? x : 0.0; };
   const Eigen::MatrixX3d Ga = face_gradient(m, da.unaryExpr(finite));
@@ -42,7 +42,8 @@ Eigen::VectorXd orientation_field(const PoseGeometry& g, const Eigen::VectorXd& 
 }
 
 std::vector<MirrorOrientation> orientation_in_balls(const PoseGeometry& g, const Eigen::VectorXd& ds,
-                                                    const Eigen::VectorXd& field, const std::vector<double>& radii) {
+                                                    const Eigen::VectorXd& field,
+                                                    const std::vector<double>& radii) {
   const Mesh& m = *g.mesh;
   std::vector<double> value(radii.size(), 0.0), magnitude(radii.size(), 0.0);
   for (int f = 0; f < m.num_faces(); ++f) {
@@ -69,15 +70,15 @@ constexpr double kAmbiguity = 0.35;
 
 // Weight of the cross-distance cue against the orientation votes (the vote of a settled pair with a clear
 // reading is 0.2-2.8). Measured on the remeshed crane and samba poses (3 benchmark seeds and the tests'
-// remeshing), whose feet swapped sides in 2 poses each: every side right from 3 to 10; 2 leaves 2 of the samba's
-// feet wrong, 15 swaps 4 of the horse gallop's hooves.
+// remeshing), whose feet swapped sides in 2 poses each: every side right from 3 to 10; 2 leaves 2 of the
+// samba's feet wrong, 15 swaps 4 of the horse gallop's hooves.
 constexpr double kCrossWeight = 5.0;
 
-// A cluster of nearly tied extremities is assigned again when another permutation of its candidates has at most this
-// fraction of the current one's pairwise-distance inconsistency.
+// A cluster of nearly tied extremities is assigned again when another permutation of its candidates has at
+// most this fraction of the current one's pairwise-distance inconsistency.
 constexpr double kClusterGain = 0.5;
-// Clusters of nearly tied extremities of this many members are permuted (a pair is the mirror tests'; more than a
-// handful is not enumerated).
+// Clusters of nearly tied extremities of this many members are permuted (a pair is the mirror tests'; more
+// than a handful is not enumerated).
 constexpr int kClusterMin = 3, kClusterMax = 6;
 // The candidates' persistence, as fractions of the reference's, tried in order while there are too few.
 constexpr double kCandidatePersistence[] = {0.5, 0.25, 0.1};
@@ -91,8 +92,8 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   r.geometry = &ref;
   r.extremities = extremities;
   if (!distances.empty() && distances.size() != extremities.size())
-    throw InvalidInput("reference_extremities: " + std::to_string(distances.size()) + " distance fields for " +
-                       std::to_string(extremities.size()) + " extremities");
+    throw InvalidInput("reference_extremities: " + std::to_string(distances.size()) +
+                       " distance fields for " + std::to_string(extremities.size()) + " extremities");
   r.distance = std::move(distances);
   for (size_t i = 0; i < extremities.size(); ++i) {
     if (r.distance.size() <= i) r.distance.push_back(ref.geodesic->distance({extremities[i].vertex}));
@@ -102,7 +103,8 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   }
   r.from_source = ref.geodesic->distance({ref_source});
   std::map<int, std::vector<int>> groups;
-  for (int i = 0; i < static_cast<int>(extremities.size()); ++i) groups[extremities[i].symmetry_group].push_back(i);
+  for (int i = 0; i < static_cast<int>(extremities.size()); ++i)
+    groups[extremities[i].symmetry_group].push_back(i);
   static const std::vector<double> kScales{0.12, 0.15, 0.25, 0.35, 0.5, 0.75};
   // Twins within a group (any size: a horse's tail shares its hind hooves' distance to the nose): the two
   // members with the nearest descriptors, if within the tolerance, then the next two, and so on.
@@ -133,12 +135,13 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
       }
   }
   // Seen from the source alone, a pair far from it can be unreadable: the source is then near the points
-  // farthest from both twins, where their distance gradients turn parallel (a horse's nose for its hind hooves,
-  // the top of a dancer's head for its hands). So the orientation is also read from every other extremity. On a
-  // symmetric pose a landmark's own mirror twin reads the same sign (a reflection reverses the orientation and
-  // swaps the pair), so no landmark has to be told from its twin first. Posed asymmetrically, twins can read
-  // opposite signs (a dancer's hands for its feet, in 5 of 6 samba poses examined); the votes then weigh how
-  // clear each reading is, and a human's feet stay the weak case (4 of 28 wrong on the samba, 4 of 28 on the crane).
+  // farthest from both twins, where their distance gradients turn parallel (a horse's nose for its hind
+  // hooves, the top of a dancer's head for its hands). So the orientation is also read from every other
+  // extremity. On a symmetric pose a landmark's own mirror twin reads the same sign (a reflection reverses
+  // the orientation and swaps the pair), so no landmark has to be told from its twin first. Posed
+  // asymmetrically, twins can read opposite signs (a dancer's hands for its feet, in 5 of 6 samba poses
+  // examined); the votes then weigh how clear each reading is, and a human's feet stay the weak case (4 of 28
+  // wrong on the samba, 4 of 28 on the crane).
   for (size_t k = 0; k < pairs.size(); ++k) {
     MirrorPair p = pairs[k];
     const Eigen::VectorXd field = orientation_field(ref, r.distance[p.a], r.distance[p.b]);
@@ -158,7 +161,8 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
       const Eigen::VectorXd& dl = r.distance[e];
       MirrorCue cue;
       cue.landmark = e;
-      clearest(dl, std::min(dl[extremities[p.a].vertex], dl[extremities[p.b].vertex]), &cue.scale, &cue.orientation);
+      clearest(dl, std::min(dl[extremities[p.a].vertex], dl[extremities[p.b].vertex]), &cue.scale,
+               &cue.orientation);
       p.cues.push_back(cue);
     }
     (k < n_twins ? r.mirror_pairs : r.alike_pairs).push_back(p);
@@ -168,12 +172,12 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
 
 namespace {
 
-// separate_collapsed_matches without the throw: the number of reassignments, or nullopt (and `failure`) when no
-// candidate fits.
+// separate_collapsed_matches without the throw: the number of reassignments, or nullopt (and `failure`) when
+// no candidate fits.
 std::optional<int> separate_or_fail(const Eigen::MatrixXd& cost, const Eigen::MatrixXd& reference_distance,
                                     const Eigen::MatrixXd& candidate_distance, double max_mismatch,
-                                    const std::string& pose_name, std::vector<int>& assignment, double collapse,
-                                    std::string* failure) {
+                                    const std::string& pose_name, std::vector<int>& assignment,
+                                    double collapse, std::string* failure) {
   const int nr = static_cast<int>(cost.rows()), nc = static_cast<int>(cost.cols());
   if (static_cast<int>(assignment.size()) != nr || reference_distance.rows() != nr ||
       reference_distance.cols() != nr || candidate_distance.rows() != nc || candidate_distance.cols() != nc)
@@ -197,7 +201,8 @@ std::optional<int> separate_or_fail(const Eigen::MatrixXd& cost, const Eigen::Ma
     const int move = cost(wi, assignment[wi]) >= cost(wj, assignment[wj]) ? wi : wj;
     int best = -1;
     for (int c = 0; c < nc; ++c) {
-      if (std::find(assignment.begin(), assignment.end(), c) != assignment.end() || cost(move, c) > max_mismatch)
+      if (std::find(assignment.begin(), assignment.end(), c) != assignment.end() ||
+          cost(move, c) > max_mismatch)
         continue;
       bool ok = true;
       for (int j = 0; j < nr && ok; ++j)
@@ -206,8 +211,10 @@ std::optional<int> separate_or_fail(const Eigen::MatrixXd& cost, const Eigen::Ma
     }
     if (best < 0) {
       std::ostringstream msg;
-      msg << pose_name << ": extremities " << wi << " and " << wj << " of the reference both match one limb of the "
-          << "pose (their geodesic distance is " << worst << " of the reference's) and no other candidate fits; is "
+      msg << pose_name << ": extremities " << wi << " and " << wj
+          << " of the reference both match one limb of the "
+          << "pose (their geodesic distance is " << worst
+          << " of the reference's) and no other candidate fits; is "
           << "the source mapped onto the right place? (give it per pose: --pose-sources)";
       *failure = msg.str();
       return std::nullopt;
@@ -228,10 +235,10 @@ struct Candidates {
   Eigen::MatrixXd cand_pair;  // between candidates, / sqrt(area)
 };
 
-// Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to a
-// tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is depends on
-// the pose and the triangulation. The assignment takes the best of them. nullopt (and `failure`) when there are
-// fewer candidates than reference extremities.
+// Candidates are detected with a lower persistence than the reference's extremities, lowered further (down to
+// a tenth) while the pose has fewer than the reference: how prominent a short limb's Poisson maximum is
+// depends on the pose and the triangulation. The assignment takes the best of them. nullopt (and `failure`)
+// when there are fewer candidates than reference extremities.
 std::optional<Candidates> find_candidates(const ReferenceExtremities& reference, const PoseGeometry& pose,
                                           int pose_source, const HarmonicFieldOptions& options, int quantiles,
                                           const std::string& pose_name, std::string* failure) {
@@ -284,14 +291,15 @@ double largest_cost(const Eigen::MatrixXd& cost, const std::vector<int>& col) {
   return m;
 }
 
-// Near ties across symmetry groups: a cow's two hind hooves and its tail are about as far from the nose, with alike
-// descriptors, and when a pose raises the tail each of the three fits each candidate nearly as well; the assignment
-// can then make a cycle of three, which no swap of two mends. Extremities are clustered when each could take the
-// other's candidate within kAmbiguity of its own cost; in a cluster of 3 to 6 with members of more than one symmetry
-// group (a pair is the mirror tests') every permutation of the cluster's candidates within kAmbiguity of the
-// assignment's cost is scored by the summed squared difference of its geodesic distances (to the other extremities
-// and within the cluster) from the reference's, and the best replaces the assignment if it has at most kClusterGain
-// of that sum. Mirror twins in a cluster are ordered again by the mirror tests. Returns true when `col` changed.
+// Near ties across symmetry groups: a cow's two hind hooves and its tail are about as far from the nose, with
+// alike descriptors, and when a pose raises the tail each of the three fits each candidate nearly as well;
+// the assignment can then make a cycle of three, which no swap of two mends. Extremities are clustered when
+// each could take the other's candidate within kAmbiguity of its own cost; in a cluster of 3 to 6 with
+// members of more than one symmetry group (a pair is the mirror tests') every permutation of the cluster's
+// candidates within kAmbiguity of the assignment's cost is scored by the summed squared difference of its
+// geodesic distances (to the other extremities and within the cluster) from the reference's, and the best
+// replaces the assignment if it has at most kClusterGain of that sum. Mirror twins in a cluster are ordered
+// again by the mirror tests. Returns true when `col` changed.
 bool resolve_near_ties(const std::vector<Extremity>& ref_ext, const Candidates& c, double max_mismatch,
                        std::vector<int>& col) {
   const Eigen::MatrixXd& cost = c.cost;
@@ -320,7 +328,8 @@ bool resolve_near_ties(const std::vector<Extremity>& ref_ext, const Candidates& 
         const int i = members[a];
         for (int x = 0; x < nr; ++x)
           if (find(x) != r0) e += std::pow(c.ref_pair(i, x) - c.cand_pair(taken[a], col[x]), 2);
-        for (int b = a + 1; b < m; ++b) e += std::pow(c.ref_pair(i, members[b]) - c.cand_pair(taken[a], taken[b]), 2);
+        for (int b = a + 1; b < m; ++b)
+          e += std::pow(c.ref_pair(i, members[b]) - c.cand_pair(taken[a], taken[b]), 2);
       }
       return e;
     };
@@ -334,7 +343,8 @@ bool resolve_near_ties(const std::vector<Extremity>& ref_ext, const Candidates& 
     do {
       double u = 0.0;
       bool fits = true;
-      for (int a = 0; a < m; ++a) u += cost(members[a], perm[a]), fits &= cost(members[a], perm[a]) <= max_mismatch;
+      for (int a = 0; a < m; ++a)
+        u += cost(members[a], perm[a]), fits &= cost(members[a], perm[a]) <= max_mismatch;
       if (!fits || u > unary + kAmbiguity) continue;
       const double e = inconsistency(perm);
       if (e < best_e) best_e = e, best = perm;
@@ -347,35 +357,37 @@ bool resolve_near_ties(const std::vector<Extremity>& ref_ext, const Candidates& 
   return moved;
 }
 
-// Left and right (the header's "mirror twins"): each mirror pair, and each alike pair whose assignment nearly ties,
-// keeps or swaps its candidates by the orientation votes of the landmarks and the cross distances to the pairs
-// settled before it. Returns the number of swaps.
+// Left and right (the header's "mirror twins"): each mirror pair, and each alike pair whose assignment nearly
+// ties, keeps or swaps its candidates by the orientation votes of the landmarks and the cross distances to
+// the pairs settled before it. Returns the number of swaps.
 int settle_mirror_pairs(const ReferenceExtremities& reference, const PoseGeometry& pose, const Candidates& c,
                         std::vector<int>& col) {
   const Eigen::MatrixXd& cost = c.cost;
   const std::vector<Extremity>& cand = c.extremity;
   const int nr = static_cast<int>(col.size());
   int swaps = 0;
-  // The orientation vote of a pair as assigned now: each landmark votes for its reading, weighted by how clear the
-  // orientation is there on the reference and on the pose; > 0 keeps the assignment, < 0 swaps it.
+  // The orientation vote of a pair as assigned now: each landmark votes for its reading, weighted by how
+  // clear the orientation is there on the reference and on the pose; > 0 keeps the assignment, < 0 swaps it.
   auto orientation_vote = [&](const MirrorPair& mp) {
     const int i = mp.a, j = mp.b;
     const Eigen::VectorXd field = orientation_field(pose, c.distance[col[i]], c.distance[col[j]]);
     const double rk = mp.scale * std::min(cand[col[i]].geodesic, cand[col[j]].geodesic);
     const MirrorOrientation ok = orientation_in_balls(pose, c.from_source, field, {rk})[0];
-    double vote = mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
+    double vote =
+        mp.orientation.confidence * ok.confidence * (mp.orientation.value * ok.value < 0.0 ? -1.0 : 1.0);
     for (const MirrorCue& cue : mp.cues) {
       const Eigen::VectorXd& dl = c.distance[col[cue.landmark]];
       const double rl = cue.scale * std::min(dl[cand[col[i]].vertex], dl[cand[col[j]].vertex]);
       const MirrorOrientation ol = orientation_in_balls(pose, dl, field, {rl})[0];
-      vote += cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
+      vote +=
+          cue.orientation.confidence * ol.confidence * (cue.orientation.value * ol.value < 0.0 ? -1.0 : 1.0);
     }
     return vote;
   };
-  // Which pairs are tested, in which order (an extremity is tested once): first the mirror twins, and the alike
-  // pairs of two extremities that have no twin (a human's hands, when their descriptors differ by more than the
-  // mirror tolerance on the reference), clearest vote first; then the other alike pairs whose assignment nearly
-  // ties, most ambiguous first.
+  // Which pairs are tested, in which order (an extremity is tested once): first the mirror twins, and the
+  // alike pairs of two extremities that have no twin (a human's hands, when their descriptors differ by more
+  // than the mirror tolerance on the reference), clearest vote first; then the other alike pairs whose
+  // assignment nearly ties, most ambiguous first.
   std::vector<bool> in_twins(nr, false);
   for (const MirrorPair& mp : reference.mirror_pairs) in_twins[mp.a] = in_twins[mp.b] = true;
   struct Test {
@@ -406,14 +418,14 @@ int settle_mirror_pairs(const ReferenceExtremities& reference, const PoseGeometr
   std::stable_sort(tests.begin(), tests.end(), by_key);
   std::stable_sort(later.begin(), later.end(), by_key);
   tests.insert(tests.end(), later.begin(), later.end());
-  // Cross distances: a reflection swaps both members of every pair, so the geodesic distances from a pair's members
-  // to a settled pair's (isometry-invariant) tell a straight assignment from a crossed one relative to it; the
-  // orientation cannot where it is unclear (a human's feet seen from its head). For pair (i, j), over the members
-  // c of the pairs settled before it, S = sum (d0(i, c) - d(i, c))^2 + (d0(j, c) - d(j, c))^2 (distances over
-  // sqrt(area)), W the same with i and j swapped, and the vote gains kCrossWeight (W - S) / (W + S). Squared,
-  // S - W is -2 sum (d0(i, c) - d0(j, c)) (d(i, c) - d(j, c)): which member is nearer each landmark, on the reference
-  // and on the pose; sums of absolute differences tie whenever every distance of the pose is beyond (or short of)
-  // both of the reference's.
+  // Cross distances: a reflection swaps both members of every pair, so the geodesic distances from a pair's
+  // members to a settled pair's (isometry-invariant) tell a straight assignment from a crossed one relative
+  // to it; the orientation cannot where it is unclear (a human's feet seen from its head). For pair (i, j),
+  // over the members c of the pairs settled before it, S = sum (d0(i, c) - d(i, c))^2 + (d0(j, c) - d(j,
+  // c))^2 (distances over sqrt(area)), W the same with i and j swapped, and the vote gains kCrossWeight (W -
+  // S) / (W + S). Squared, S - W is -2 sum (d0(i, c) - d0(j, c)) (d(i, c) - d(j, c)): which member is nearer
+  // each landmark, on the reference and on the pose; sums of absolute differences tie whenever every distance
+  // of the pose is beyond (or short of) both of the reference's.
   std::vector<bool> tested(nr, false);
   std::vector<const MirrorPair*> settled;
   for (const Test& t : tests) {
@@ -421,7 +433,8 @@ int settle_mirror_pairs(const ReferenceExtremities& reference, const PoseGeometr
     const int i = mp.a, j = mp.b;
     if (tested[i] || tested[j]) continue;
     tested[i] = tested[j] = true;
-    // A swap before this test changes the landmarks' assignment, and so the vote; otherwise the one from ordering.
+    // A swap before this test changes the landmarks' assignment, and so the vote; otherwise the one from
+    // ordering.
     double vote = swaps > 0 || std::isnan(t.vote) ? orientation_vote(mp) : t.vote;
     double straight = 0.0, swapped = 0.0;
     for (const MirrorPair* other : settled)
@@ -447,15 +460,16 @@ int separate_collapsed_matches(const Eigen::MatrixXd& cost, const Eigen::MatrixX
                                const Eigen::MatrixXd& candidate_distance, double max_mismatch,
                                const std::string& pose_name, std::vector<int>& assignment, double collapse) {
   std::string failure;
-  const std::optional<int> moves = separate_or_fail(cost, reference_distance, candidate_distance, max_mismatch,
-                                                    pose_name, assignment, collapse, &failure);
+  const std::optional<int> moves = separate_or_fail(cost, reference_distance, candidate_distance,
+                                                    max_mismatch, pose_name, assignment, collapse, &failure);
   if (!moves) throw InvalidInput(failure);
   return *moves;
 }
 
 ExtremityMatchOutcome try_match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose,
-                                            int pose_source, const HarmonicFieldOptions& options, double max_mismatch,
-                                            const std::string& pose_name, int quantiles) {
+                                            int pose_source, const HarmonicFieldOptions& options,
+                                            double max_mismatch, const std::string& pose_name,
+                                            int quantiles) {
   ExtremityMatchOutcome outcome;
   std::optional<Candidates> c =
       find_candidates(reference, pose, pose_source, options, quantiles, pose_name, &outcome.failure);
@@ -477,8 +491,8 @@ ExtremityMatchOutcome try_match_extremities(const ReferenceExtremities& referenc
     }
   // Two extremities on one limb (a pose whose mapped source sat on the back of its head can have both hands'
   // constraints on one hand; the harmonic function then has no maximum at one of them).
-  const std::optional<int> separated = separate_or_fail(c->cost, c->ref_pair, c->cand_pair, max_mismatch, pose_name,
-                                                        col, kCollapse, &outcome.failure);
+  const std::optional<int> separated = separate_or_fail(c->cost, c->ref_pair, c->cand_pair, max_mismatch,
+                                                        pose_name, col, kCollapse, &outcome.failure);
   if (!separated) return outcome;
   out.separated = *separated;
   if (out.separated > 0) out.max_mismatch = std::max(out.max_mismatch, largest_cost(c->cost, col));
@@ -494,8 +508,8 @@ ExtremityMatchOutcome try_match_extremities(const ReferenceExtremities& referenc
   return outcome;
 }
 
-ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose, int pose_source,
-                                 const HarmonicFieldOptions& options, double max_mismatch,
+ExtremityMatch match_extremities(const ReferenceExtremities& reference, const PoseGeometry& pose,
+                                 int pose_source, const HarmonicFieldOptions& options, double max_mismatch,
                                  const std::string& pose_name, int quantiles) {
   ExtremityMatchOutcome outcome =
       try_match_extremities(reference, pose, pose_source, options, max_mismatch, pose_name, quantiles);

@@ -13,7 +13,8 @@ PipelinePoses pipeline_poses(const std::vector<const Mesh*>& poses, const Extrac
   p.R = options.reference;
   p.geo.resize(p.N);
   p.shares_connectivity.assign(p.N, false);
-  for (int k = 0; k < p.N; ++k) p.shares_connectivity[k] = k != p.R && same_connectivity(*poses[p.R], *poses[k]);
+  for (int k = 0; k < p.N; ++k)
+    p.shares_connectivity[k] = k != p.R && same_connectivity(*poses[p.R], *poses[k]);
   parallel_for(p.N, options.threads,
                [&](int k) { p.geo[k] = pose_geometry(*poses[k], options.constraints.harmonic.geodesic); });
   p.unit = std::sqrt(p.geo[p.R].area);

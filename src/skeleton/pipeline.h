@@ -1,5 +1,6 @@
-// What every stage of the skeleton extraction reads (extract_skeleton.cpp, docs/pipeline.md): the poses and their
-// operators, built once. Private to the pipeline; its stages' headers sit beside this one in src/skeleton/.
+// What every stage of the skeleton extraction reads (extract_skeleton.cpp, docs/pipeline.md): the poses and
+// their operators, built once. Private to the pipeline; its stages' headers sit beside this one in
+// src/skeleton/.
 #pragma once
 
 #include <string>
@@ -13,17 +14,19 @@
 namespace hskel {
 
 struct PipelinePoses {
-  std::vector<const Mesh*> mesh;            // not owned
-  int N = 0;                                // number of poses
-  int R = 0;                                // the reference pose
-  std::vector<PoseGeometry> geo;            // per pose: operators, factorisations, geodesic solver
-  std::vector<bool> shares_connectivity;    // per pose: same connectivity as the reference (never the reference)
-  double unit = 1.0;                        // sqrt(area) of the reference: the unit of every relative length
+  std::vector<const Mesh*> mesh;  // not owned
+  int N = 0;                      // number of poses
+  int R = 0;                      // the reference pose
+  std::vector<PoseGeometry> geo;  // per pose: operators, factorisations, geodesic solver
+  std::vector<bool>
+      shares_connectivity;  // per pose: same connectivity as the reference (never the reference)
+  double unit = 1.0;        // sqrt(area) of the reference: the unit of every relative length
 
   const Mesh& reference() const { return *mesh[R]; }
 };
 
-// Builds every pose's operators (on up to `threads` threads) and checks which share the reference's connectivity.
+// Builds every pose's operators (on up to `threads` threads) and checks which share the reference's
+// connectivity.
 PipelinePoses pipeline_poses(const std::vector<const Mesh*>& poses, const ExtractOptions& options);
 
 // "pose k", as messages name a pose.

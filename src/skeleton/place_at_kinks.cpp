@@ -1,4 +1,4 @@
-#include "hskel/skeleton/place_at_kinks.h"
+#include "place_at_kinks.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

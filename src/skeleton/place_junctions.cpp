@@ -1,7 +1,6 @@
 #include "place_junctions.h"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 
@@ -10,8 +9,8 @@ namespace {
 
 // A junction's axes are fit to the centres between these many local radii from it.
 constexpr double kAxisNear = 0.5, kAxisFar = 2.5;
-// The weight pulling the axes' meeting point towards the junction's Reeb node, which keeps nearly parallel axes well
-// posed.
+// The weight pulling the axes' meeting point towards the junction's Reeb node, which keeps nearly parallel
+// axes well posed.
 constexpr double kJunctionPriorWeight = 0.1;
 // An inner branch's root stays at least this fraction of the way from its junction to its first curve.
 constexpr double kBranchRootLeast = 0.25;
@@ -36,7 +35,8 @@ Axis fit_axis(const std::vector<Eigen::Vector3d>& pts) {
 }
 
 // The point nearest (least squares) to the given axes, pulled towards `prior` with `prior_weight`.
-Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector3d& prior, double prior_weight) {
+Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector3d& prior,
+                              double prior_weight) {
   Eigen::Matrix3d A = prior_weight * Eigen::Matrix3d::Identity();
   Eigen::Vector3d b = prior_weight * prior;
   for (const auto& ax : axes) {
@@ -49,8 +49,8 @@ Eigen::Vector3d meeting_point(const std::vector<Axis>& axes, const Eigen::Vector
 }
 
 // Branch b's axis on pose k near its far end (at_end) or its root end.
-Axis stretch_axis(const PipelinePoses& p, const Correspondence& corr, const std::vector<BranchProfile>& profiles,
-                  int b, int k, bool at_end) {
+Axis stretch_axis(const PipelinePoses& p, const Correspondence& corr,
+                  const std::vector<BranchProfile>& profiles, int b, int k, bool at_end) {
   const std::vector<CorrespondingCurve>& curves = corr.branch[b];
   const std::vector<double>& arc = profiles[b].arc;
   const int T = static_cast<int>(curves.size());
@@ -73,8 +73,9 @@ Axis stretch_axis(const PipelinePoses& p, const Correspondence& corr, const std:
 
 }  // namespace
 
-void place_junctions(JointLayout& layout, const PipelinePoses& p, const ReebTrees& trees, const Correspondence& corr,
-                     const std::vector<BranchProfile>& profiles, double junction_reach) {
+void place_junctions(JointLayout& layout, const PipelinePoses& p, const ReebTrees& trees,
+                     const Correspondence& corr, const std::vector<BranchProfile>& profiles,
+                     double junction_reach) {
   const int NB = static_cast<int>(corr.branch.size());
   for (JointSpec& js : layout.joints) {
     if (js.kind != JointKind::junction) continue;
@@ -98,7 +99,8 @@ void place_junctions(JointLayout& layout, const PipelinePoses& p, const ReebTree
       const Eigen::Vector3d& J = layout.joints[jb].position[k];
       const Eigen::Vector3d first = js.position[k];
       if (corr.limb[js.branch]) {
-        const Eigen::Vector3d u = ax.direction.dot(J - first) >= 0.0 ? ax.direction : Eigen::Vector3d(-ax.direction);
+        const Eigen::Vector3d u =
+            ax.direction.dot(J - first) >= 0.0 ? ax.direction : Eigen::Vector3d(-ax.direction);
         js.position[k] = first + std::clamp(u.dot(J - first), 0.0, ax.radius) * u;
         continue;
       }

@@ -4,10 +4,10 @@
 #include <optional>
 #include <string>
 
-#include "hskel/skeleton/drop_rigid_joints.h"
-#include "hskel/skeleton/place_at_kinks.h"
-#include "hskel/skeleton/plateau_centres.h"
-#include "hskel/skeleton/worst_exiting_bone.h"
+#include "drop_rigid_joints.h"
+#include "place_at_kinks.h"
+#include "plateau_centres.h"
+#include "worst_exiting_bone.h"
 
 namespace hskel {
 namespace {
@@ -26,8 +26,9 @@ class PlateauCentres : public PlacementPass {
     const std::vector<int> centres = plateau_centres(c.joints, c.score, c.arc, c.allowed, fraction_);
     for (size_t i = 0; i < c.joints.size(); ++i)
       if (centres[i] != c.joints[i])
-        reporter.debug(branch_label(c) + ": the score's maximum at uniform level " + std::to_string(c.levels[c.joints[i]]) +
-                       " moves to its plateau's centre, " + std::to_string(c.levels[centres[i]]));
+        reporter.debug(branch_label(c) + ": the score's maximum at uniform level " +
+                       std::to_string(c.levels[c.joints[i]]) + " moves to its plateau's centre, " +
+                       std::to_string(c.levels[centres[i]]));
     c.joints = centres;
   }
 
@@ -40,7 +41,8 @@ class Kinks : public PlacementPass {
   Kinks(double reach, double chain_reach) : reach_(reach), chain_reach_(chain_reach) {}
   const char* name() const override { return "kinks"; }
   void place(BranchChain& c, int, const Reporter&) const override {
-    if (!c.joints.empty()) c.joints = place_at_kinks(c.joints, c.arc, c.allowed, reach_, chain_reach_, c.paths);
+    if (!c.joints.empty())
+      c.joints = place_at_kinks(c.joints, c.arc, c.allowed, reach_, chain_reach_, c.paths);
   }
 
  private:
@@ -58,11 +60,11 @@ class ExitingBones : public PlacementPass {
           worst_exiting_bone(c.joints, c.radius, c.allowed, c.paths, num_poses, o_.bone_exit_radii,
                              o_.bone_exit_bend_range_degrees, o_.bone_exit_split_radii);
       if (!exit) break;
-      reporter.debug(branch_label(c) + ": the bone over uniform levels " + std::to_string(c.levels[exit->from]) + "-" +
-                     std::to_string(c.levels[exit->to]) + " leaves the limb by " + std::to_string(exit->deviation) +
-                     " radii; a joint at " + std::to_string(c.levels[exit->split]) + " (" +
-                     std::to_string(exit->split_deviation) + " radii, bend range " +
-                     std::to_string(exit->bend_range) + " degrees)");
+      reporter.debug(branch_label(c) + ": the bone over uniform levels " +
+                     std::to_string(c.levels[exit->from]) + "-" + std::to_string(c.levels[exit->to]) +
+                     " leaves the limb by " + std::to_string(exit->deviation) + " radii; a joint at " +
+                     std::to_string(c.levels[exit->split]) + " (" + std::to_string(exit->split_deviation) +
+                     " radii, bend range " + std::to_string(exit->bend_range) + " degrees)");
       std::vector<int> seeds = c.joints;
       seeds.insert(std::upper_bound(seeds.begin(), seeds.end(), exit->split), exit->split);
       c.joints = place_at_kinks(seeds, c.arc, c.allowed, o_.kink_reach, o_.chain_reach, c.paths);
@@ -81,9 +83,10 @@ class RigidLimbs : public PlacementPass {
     if (!c.limb || c.joints.empty()) return;
     RigidJointDrop drop = drop_rigid_joints(c.joints, c.paths, num_poses, degrees_);
     for (size_t i = 0; i < drop.dropped.size(); ++i)
-      reporter.debug(branch_label(c) + ": no joint at uniform level " + std::to_string(c.levels[drop.dropped[i]]) +
-                     ": the limb's bend there varies by " + std::to_string(drop.bend_changes[i]) +
-                     " degrees over the poses, under " + std::to_string(degrees_));
+      reporter.debug(branch_label(c) + ": no joint at uniform level " +
+                     std::to_string(c.levels[drop.dropped[i]]) + ": the limb's bend there varies by " +
+                     std::to_string(drop.bend_changes[i]) + " degrees over the poses, under " +
+                     std::to_string(degrees_));
     c.joints = std::move(drop.kept);
   }
 
@@ -109,9 +112,10 @@ void detect_and_place(BranchChain& c, const std::vector<std::unique_ptr<Placemen
   c.joints = local_maxima(c.score, c.arc, c.allowed, detection.suppression, detection.threshold);
   for (const auto& pass : passes) pass->place(c, num_poses, reporter);
   std::string found;
-  for (int t : c.joints) found += " " + std::to_string(c.levels[t]) + " (score " + std::to_string(c.score[t]) + ")";
-  reporter.debug(branch_label(c) + " (" + std::to_string(c.members.size()) + " symmetric): D maxima at uniform levels" +
-                 found);
+  for (int t : c.joints)
+    found += " " + std::to_string(c.levels[t]) + " (score " + std::to_string(c.score[t]) + ")";
+  reporter.debug(branch_label(c) + " (" + std::to_string(c.members.size()) +
+                 " symmetric): D maxima at uniform levels" + found);
 }
 
 }  // namespace hskel

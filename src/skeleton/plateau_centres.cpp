@@ -1,4 +1,4 @@
-#include "hskel/skeleton/plateau_centres.h"
+#include "plateau_centres.h"
 
 #include <cmath>
 #include <string>

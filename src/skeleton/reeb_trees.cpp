@@ -22,18 +22,20 @@ ReebTrees reeb_trees(const PipelinePoses& p, const HarmonicFields& fields, const
   out.graph.resize(N);
   out.tree.resize(N);
   parallel_for(N, options.threads, [&](int k) {
-    out.graph[k] = reeb_graph(*p.mesh[k], fields.f[k], out.smoothed_H[k], p.geo[k].ops.gaussian_curvature,
-                              options.reeb);
+    out.graph[k] =
+        reeb_graph(*p.mesh[k], fields.f[k], out.smoothed_H[k], p.geo[k].ops.gaussian_curvature, options.reeb);
     try {
-      out.tree[k] = skeleton_tree(out.graph[k], fields.pose[k].source.vertex, fields.pose[k].extremity_vertices);
+      out.tree[k] =
+          skeleton_tree(out.graph[k], fields.pose[k].source.vertex, fields.pose[k].extremity_vertices);
     } catch (const InvalidInput& e) {
       throw InvalidInput(pose_name(k) + ": " + e.what());
     }
   });
   for (int k = 0; k < N; ++k)
     if (out.tree[k].dropped_loops > 0)
-      reporter.warn(pose_name(k) + ": the Reeb graph has " + std::to_string(out.tree[k].dropped_loops) +
-                    " loop(s) (a handle, genus > 0); the branch closing each loop is left out of the skeleton");
+      reporter.warn(
+          pose_name(k) + ": the Reeb graph has " + std::to_string(out.tree[k].dropped_loops) +
+          " loop(s) (a handle, genus > 0); the branch closing each loop is left out of the skeleton");
   reporter.progress("reeb graph", 1.0);
   out.branches = consensus_leaf_sets(out.tree);
   if (out.branches.empty() || out.branches.front().size() != fields.constraints.size())

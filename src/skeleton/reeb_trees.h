@@ -1,7 +1,7 @@
-// Stage 4 of the extraction: the Reeb graph of every pose's harmonic function, its tree of key nodes rooted at the
-// source, and the topological filter that gives every pose the same tree (paper §3.4, SPEC stage 4,
-// skeleton_tree.h). The isocurves carry ∫H dl of the mean curvature smoothed at score.curvature_smoothing, which
-// stage 6 compares, and ∫K dl, which stage 5 matches.
+// Stage 4 of the extraction: the Reeb graph of every pose's harmonic function, its tree of key nodes rooted
+// at the source, and the topological filter that gives every pose the same tree (paper §3.4, SPEC stage 4,
+// skeleton_tree.h). The isocurves carry ∫H dl of the mean curvature smoothed at score.curvature_smoothing,
+// which stage 6 compares, and ∫K dl, which stage 5 matches.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,8 +10,8 @@
 #include "harmonic_fields.h"
 #include "hskel/core/reporter.h"
 #include "hskel/reeb/reeb_graph.h"
-#include "hskel/skeleton/skeleton_tree.h"
 #include "pipeline.h"
+#include "skeleton_tree.h"
 
 namespace hskel {
 
@@ -24,8 +24,8 @@ struct ReebTrees {
   std::vector<int> contracted;              // per pose, branches removed by the topological filter
 };
 
-// Throws InvalidInput naming the pose when its tree cannot be built, SolverFailure when the poses' graphs share no
-// branch structure.
+// Throws InvalidInput naming the pose when its tree cannot be built, SolverFailure when the poses' graphs
+// share no branch structure.
 ReebTrees reeb_trees(const PipelinePoses& poses, const HarmonicFields& fields, const ExtractOptions& options,
                      const Reporter& reporter);
 

@@ -9,9 +9,10 @@
 namespace hskel {
 namespace {
 
-// The fit's data: every corresponding curve of a branch, tied to the bone ending at the first joint at or past it.
-FitJointsInput fit_input(const std::vector<JointSpec>& spec, const NumberedJoints& nj, const Correspondence& corr,
-                         int max_points_per_curve) {
+// The fit's data: every corresponding curve of a branch, tied to the bone ending at the first joint at or
+// past it.
+FitJointsInput fit_input(const std::vector<JointSpec>& spec, const NumberedJoints& nj,
+                         const Correspondence& corr, int max_points_per_curve) {
   FitJointsInput fin;
   for (const auto& J : nj.joints) fin.parent.push_back(J.parent);
   fin.initial = nj.positions;
@@ -42,14 +43,15 @@ FitJointsInput fit_input(const std::vector<JointSpec>& spec, const NumberedJoint
 
 }  // namespace
 
-RefinedJoints refine_joints(const std::vector<JointSpec>& spec, const NumberedJoints& nj, const Correspondence& corr,
-                            const ExtractOptions::Refine& options, int threads) {
+RefinedJoints refine_joints(const std::vector<JointSpec>& spec, const NumberedJoints& nj,
+                            const Correspondence& corr, const ExtractOptions::Refine& options, int threads) {
   RefinedJoints out;
   const int N = static_cast<int>(nj.positions.size());
   if (options.enabled) {
     const FitJointsInput fin = fit_input(spec, nj, corr, options.fit.max_points_per_curve);
     FitJointsOptions fit = options.fit;
-    fit.num_threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    fit.num_threads =
+        threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     out.fit = fit_joints(fin, fit);
     out.positions = out.fit.joints;
     out.bone_length = out.fit.bone_length;

@@ -1,8 +1,9 @@
-// Stage 7 of the extraction: refinement with equal bone lengths in every pose (paper §3.6, fit_joints.h). Every
-// corresponding curve of a branch belongs to the bone whose joints bracket it along the branch; its points, evenly
-// resampled by arc length (so that the fit's mean distance of a curve to its bone is the curve's line integral, not
-// a mean over its crossings, which crowd where the triangles are small), tie the bone to the surface in every pose.
-// Without refinement the joints stay where stage 6 put them and a bone's length is its mean over the poses.
+// Stage 7 of the extraction: refinement with equal bone lengths in every pose (paper §3.6, fit_joints.h).
+// Every corresponding curve of a branch belongs to the bone whose joints bracket it along the branch; its
+// points, evenly resampled by arc length (so that the fit's mean distance of a curve to its bone is the
+// curve's line integral, not a mean over its crossings, which crowd where the triangles are small), tie the
+// bone to the surface in every pose. Without refinement the joints stay where stage 6 put them and a bone's
+// length is its mean over the poses.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-#include "hskel/skeleton/skeleton_tree.h"
+#include "skeleton_tree.h"
 
 #include <algorithm>
 #include <map>

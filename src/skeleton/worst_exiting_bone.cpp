@@ -1,4 +1,4 @@
-#include "hskel/skeleton/worst_exiting_bone.h"
+#include "worst_exiting_bone.h"
 
 #include <algorithm>
 #include <cmath>

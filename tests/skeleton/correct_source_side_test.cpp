@@ -1,6 +1,6 @@
 // The source's side of the body (correct_source_side.h) on the synthetic figure: the front and the back of its
 // torso are twin places on its symmetry plane, and the limb tips' mirror pairs tell them apart.
-#include "hskel/skeleton/correct_source_side.h"
+#include "skeleton/correct_source_side.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Joints on a limb that does not bend there: centre paths with known bends, moved rigidly or bent per pose.
-#include "hskel/skeleton/drop_rigid_joints.h"
+#include "skeleton/drop_rigid_joints.h"
 
 #include <gtest/gtest.h>
 

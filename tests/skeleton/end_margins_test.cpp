@@ -1,5 +1,5 @@
 // The end margins of a branch: a cylinder, a cone's tip and a blunt tip, with known distances to the ends.
-#include "hskel/skeleton/end_margins.h"
+#include "skeleton/end_margins.h"
 
 #include <gtest/gtest.h>
 

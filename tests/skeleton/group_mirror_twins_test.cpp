@@ -1,4 +1,4 @@
-#include "hskel/skeleton/group_mirror_twins.h"
+#include "skeleton/group_mirror_twins.h"
 
 #include <gtest/gtest.h>
 

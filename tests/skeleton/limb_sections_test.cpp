@@ -1,6 +1,6 @@
 // Limb sections on a capsule, whose answer is known: the level sets of the distance from the pole are circles
 // of the capsule's radius, centred on its axis, at height 1 - (d - pi r / 2) past the cap.
-#include "hskel/skeleton/limb_sections.h"
+#include "skeleton/limb_sections.h"
 
 #include <gtest/gtest.h>
 

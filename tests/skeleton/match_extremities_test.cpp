@@ -1,6 +1,6 @@
 // The mirror test of the extremity matching against known sides: the synthetic figure's tips are known per limb
 // in every pose, and each pose is meshed on its own grid.
-#include "hskel/skeleton/match_extremities.h"
+#include "skeleton/match_extremities.h"
 
 #include <gtest/gtest.h>
 

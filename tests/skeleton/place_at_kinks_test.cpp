@@ -1,5 +1,5 @@
 // Joints placed at the bends of their branch: paths of centres with a known bend.
-#include "hskel/skeleton/place_at_kinks.h"
+#include "skeleton/place_at_kinks.h"
 
 #include <gtest/gtest.h>
 

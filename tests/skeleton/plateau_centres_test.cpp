@@ -1,5 +1,5 @@
 // A joint at the centre of its score's plateau: score profiles with known centres.
-#include "hskel/skeleton/plateau_centres.h"
+#include "skeleton/plateau_centres.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The rooted key-node tree of a Reeb graph (skeleton_tree.h): on a sphere with two horns and an unlabelled finger
 // on its stem, the finger's branch is pruned and the stem is one branch ending at the horns' split.
-#include "hskel/skeleton/skeleton_tree.h"
+#include "skeleton/skeleton_tree.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // A joint where a bone leaves its limb: centre paths with a known curl.
-#include "hskel/skeleton/worst_exiting_bone.h"
+#include "skeleton/worst_exiting_bone.h"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 
 #include <functional>
 
-#include "hskel/skeleton/match_extremities.h"
+#include "match_extremities.h"
 #include "hskel/skeleton/pose_geometry.h"
 
 namespace hskel {
