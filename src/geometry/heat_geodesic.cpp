@@ -59,11 +59,11 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const IntrinsicTriangul
   if (options.own_poisson_solver)
     poisson_ = std::make_unique<CholeskySolver>(L, fixed, options.solver, elimination_order);
 
-  // Per face, the two vectors of each corner that steps 2 and 3 need, laid out in the face's plane: the corner's
-  // gradient basis vector rot90(e_i) (e_i the side opposite corner i, counter-clockwise) and its divergence
-  // weight 1/2 (cot theta_{i+2} e1 + cot theta_{i+1} e2) (e1, e2 the sides from corner i). Computed once; a
-  // query is then two dot products per corner (measured on the 22.8k-face remeshed horse: the divergence took
-  // about as long as a back-substitution when both were derived from the edge lengths at each query).
+  // Per face, the two vectors of each corner that steps 2 and 3 need, laid out in the face's plane: the
+  // corner's gradient basis vector rot90(e_i) (e_i the side opposite corner i, counter-clockwise) and its
+  // divergence weight 1/2 (cot theta_{i+2} e1 + cot theta_{i+1} e2) (e1, e2 the sides from corner i).
+  // Computed once; a query is then two dot products per corner (derived from the edge lengths at each query,
+  // the divergence took about as long as a back-substitution; measured: docs/tuning-log.md).
   F_ = triangulation.F;
   const Eigen::MatrixX3d cot = half_cotangents(triangulation);
   face_.resize(F_.rows(), 12);

@@ -1,16 +1,14 @@
 // The mapped source's side of the body, checked once the pose's extremities are matched (SPEC stage 1, after
 // stage 2's matching).
 //
-// A source on the intrinsic symmetry plane (a face, a nose) has a twin place on that plane whose geodesic distances
-// and descriptor are nearly the same: the back of a round head. The mapping (map_source.h) can land there (measured:
-// the cheburashka's face on 3 of 12 poses of one remeshing, 0.24-0.25 of the diagonal off). The two places see
-// every pair of extremities with opposite orientations: the sign of A_f n_f . (grad d_a x grad d_b) around the
-// source (match_extremities.h) flips from the front of a head to its back, since the outward normal does. Once the
-// pose's extremities are matched (their left and right decided by the other landmarks and the cross distances, not
-// by the source alone), the source's own reading of the reference's mirror pairs and alike pairs is a vote on its
-// side. Measured on the benchmark's triangulations of the ten shared sets, seeds 1-5 (80 remeshed poses each):
-// sources moved on the cheburashka only, 3 poses on seed 3 (0.24-0.25 of the diagonal off before, 0.008-0.11
-// after) and one on each of seeds 2, 4 and 5 (docs/benchmarks.md, thirteenth session).
+// A source on the intrinsic symmetry plane (a face, a nose) has a twin place on that plane whose geodesic
+// distances and descriptor are nearly the same: the back of a round head. The mapping (map_source.h) can land
+// there (the cheburashka's face). The two places see every pair of extremities with opposite orientations:
+// the sign of A_f n_f . (grad d_a x grad d_b) around the source (match_extremities.h) flips from the front of
+// a head to its back, since the outward normal does. Once the pose's extremities are matched (their left and
+// right decided by the other landmarks and the cross distances, not by the source alone), the source's own
+// reading of the reference's mirror pairs and alike pairs is a vote on its side (measured:
+// docs/tuning-log.md).
 #pragma once
 
 #include <functional>

@@ -2,14 +2,11 @@
 // joints are placed at kinks and the exiting bones split).
 //
 // Why: a branch's joints are the peaks of a score that reads curvature and direction over a few local radii,
-// and on a thin limb those read the triangulation's noise as articulation. Measured on the cow's horns,
-// about 1.5 edges in radius once remeshed (the benchmark's seed 9): the mean-curvature change along a horn
-// 0.05-0.12 remeshed against 0.0001 as given (where the poses share one triangulation), and the articulation
-// change over windows of two local radii up to 22 degrees against 9, so each horn got 3 joints instead of 1,
-// 0.07-0.10 of the diagonal from any joint as given. A horn moves rigidly with the head. Measured over every
-// section between a joint's neighbours, the centre path says so: the angle between the principal axes of the
-// centres on either side of the horn's extra joint varies by 3.6 degrees over the remeshed poses, against
-// 11-41 degrees at the cow's leg joints.
+// and on a thin limb those read the triangulation's noise as articulation: a cow's horns, a few edges in
+// radius once remeshed, got extra joints where the poses as given (sharing one triangulation) have none. A
+// horn moves rigidly with the head. Measured over every section between a joint's neighbours, the centre path
+// says so: the angle between the principal axes of the centres on either side of a horn's extra joint barely
+// varies over the poses, while at a leg joint it varies widely (docs/tuning-log.md).
 #pragma once
 
 #include <Eigen/Core>

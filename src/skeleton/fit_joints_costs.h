@@ -68,9 +68,8 @@ inline void zero_jacobians(double** jac, const std::vector<int32_t>& sizes, int 
 // Residual: (mean distance of the curve to its bone in pose k) - level, where the level is a parameter of the
 // curve shared by every pose (at the optimum, the mean over the poses of that distance). With P bones on the path
 // from the root to the bone's child joint, the blocks are [root_k, dir_k x P, length x P, level].
-// Analytic Jacobian: the residual depends on the pose only through the bone's two end joints. Measured on 16
-// remeshed horse poses (23 joints), for the earlier two-pose form of this term: Ceres' dynamic autodiff took 2.90 s
-// of optimisation, the analytic Jacobian 1.22 s, for the same 62 iterations and joints equal to 1e-10.
+// Analytic Jacobian: the residual depends on the pose only through the bone's two end joints; it is faster
+// than Ceres' dynamic autodiff for the same iterations and joints (measured: docs/tuning-log.md).
 class CurveDistanceToLevel : public ceres::CostFunction {
  public:
   CurveDistanceToLevel(int path_len, Eigen::MatrixX3d pk) : P_(path_len), pk_(std::move(pk)) {

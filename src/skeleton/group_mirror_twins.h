@@ -1,21 +1,19 @@
 // Symmetry groups from mirror twins (SPEC stage 2's symmetry rule, made stable under remeshing).
 //
-// The paper's rule gives one boundary value to every extremity whose geodesic distance to the source is within
-// a tolerance of another's (find_extremities, HarmonicFieldOptions::symmetry_tolerance). That rule is a threshold
-// on a quantity that remeshing moves: the cheburashka's ears lie 5.4% apart in distance to its face as given and
-// 4.7% on the benchmark's seed-8 remeshing, on either side of the 5% default. As given, one ear then shared the
-// arms' value and the other had its own; remeshed, both ears shared one arm's value and the other arm had its own.
-// The harmonic function, its Reeb graph (which branch an arm hangs off) and the joints followed: the shoulder
-// joint and the chest's junction were 0.087 and 0.061 of the diagonal apart between the two runs.
+// The paper's rule gives one boundary value to every extremity whose geodesic distance to the source is
+// within a tolerance of another's (find_extremities, HarmonicFieldOptions::symmetry_tolerance). That rule is
+// a threshold on a quantity that remeshing moves: the cheburashka's ears differ in distance to its face by
+// about the default tolerance, above it as given and below it remeshed. As given, one ear then shared the
+// arms' value and the other had its own; remeshed, both ears shared one arm's value and the other arm had its
+// own. The harmonic function, its Reeb graph (which branch an arm hangs off) and the joints followed: the
+// shoulder joint and the chest's junction moved far between the two runs.
 //
 // Here a group is a pair of mirror twins or a single extremity. Twins are told by their geodesic-distance
 // descriptors (distance_quantiles on the reference, pose_geometry.h), which tell twins from look-alikes (the
-// cheburashka's ears 0.029 apart and its arms 0.017, relative; an ear and a foot 0.065-0.086), and must lie at
-// nearly the same distance from the source. Extremities at a similar distance that are no twins (a horse's tail
-// beside its hind hooves, a figure's hands beside its ears) keep values of their own. Measured on the benchmark
-// (ten shared sets, seeds 1-10, docs/benchmarks.md): triangulation invariance 0.0064 -> 0.0061 of the diagonal,
-// runs over 1% 7 -> 4 of 100; the cheburashka 0.0091 -> 0.0073 (seeds 6 and 8: 0.0140 / 0.0157 -> 0.0076 /
-// 0.0085).
+// cheburashka's ears are nearer each other, and its arms too, than an ear is to a foot), and must lie at
+// nearly the same distance from the source. Extremities at a similar distance that are no twins (a horse's
+// tail beside its hind hooves, a figure's hands beside its ears) keep values of their own (measured:
+// docs/tuning-log.md).
 #pragma once
 
 #include <Eigen/Core>

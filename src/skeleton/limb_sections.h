@@ -4,13 +4,13 @@
 // Why: the isocurves of the harmonic function f cut a limb square to its axis only away from the body. A limb
 // that leaves the body at a steep angle to the direction f increases along (an arm leaving a torso sideways,
 // a thigh against a belly) shares its first part with the body's isocurves: the leaf branch of the Reeb graph
-// starts at the split saddle, whose isocurve runs from the armpit to the top of the limb, often near the first
-// joint. That part of the limb has no cross-section, so its joints (an elbow, a shoulder) cannot be found
-// there. The level sets of the geodesic distance d from the limb's tip are loops around the limb all the way
-// up to where it meets the body; d is isometry-invariant, so the section at a given d is the same material
-// loop in every pose, whatever the triangulation. Measured on the synthetic figure's arm (radius 0.053): the
-// sections stay circles of radius 0.053 +- 0.001 from the tip's cap to the body, with the elbow's bulge at
-// d = 0.30; the f-branch of the same arm starts 0.07 from the elbow.
+// starts at the split saddle, whose isocurve runs from the armpit to the top of the limb, often near the
+// first joint. That part of the limb has no cross-section, so its joints (an elbow, a shoulder) cannot be
+// found there. The level sets of the geodesic distance d from the limb's tip are loops around the limb all
+// the way up to where it meets the body; d is isometry-invariant, so the section at a given d is the same
+// material loop in every pose, whatever the triangulation. On the synthetic figure's arm the sections stay
+// circles of the arm's radius from the tip's cap to the body, past the elbow's bulge, while the f-branch of
+// the same arm starts close to the elbow (docs/tuning-log.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -36,19 +36,18 @@ std::vector<Isocurve> limb_sections(const Mesh& mesh, const Eigen::VectorXd& tip
 // (j + 1) * step) with (j + 1) * step >= pi/2 * its radius (= length / 4). On a hemispherical cap of radius r
 // that is the rim, at pi/2 r from the pole, whose centre is the centre of the tip's sphere: where the bone ends.
 // When no section gets there but one comes within 10% (a cap flatter than a hemisphere: a lion's head seen from
-// its nose peaks at 0.99), the one nearest; sections.size() when there is none.
+// its nose), the one nearest; sections.size() when there is none.
 int cap_section(const std::vector<Isocurve>& sections, double step);
 
-// Where each pose's limb sections end, at the body: lengths[k] are the lengths of pose k's sections of one limb
-// (from limb_sections(); they end at the first of length 0), start[k] the first section past the limb's split
-// saddle in pose k. From start[k] on, the sections are the limb's while their radius (length / 2 pi, the mean
-// over +-2 sections) stays within (1 + growth) of the limb's radius at the saddle: the median over the poses of
-// their radius at section start[k] - 1, the same material loop in every pose. result[k] is the number of pose
-// k's sections that are the limb's (at least min(start[k], its non-empty sections)). A single pose's radius at the
-// saddle would let that pose's own noise end the limb: on two remeshed cheburashka poses whose hand tip lay on
-// another finger, the sections from that tip were narrower at the saddle (radius 0.036 against 0.044) and ended 29
-// sections from the tip where the other poses ended at 34-43. Throws InvalidInput when the sizes differ or
-// growth < 0.
+// Where each pose's limb sections end, at the body: lengths[k] are the lengths of pose k's sections of one
+// limb (from limb_sections(); they end at the first of length 0), start[k] the first section past the limb's
+// split saddle in pose k. From start[k] on, the sections are the limb's while their radius (length / 2 pi,
+// the mean over +-2 sections) stays within (1 + growth) of the limb's radius at the saddle: the median over
+// the poses of their radius at section start[k] - 1, the same material loop in every pose. result[k] is the
+// number of pose k's sections that are the limb's (at least min(start[k], its non-empty sections)). A single
+// pose's radius at the saddle would let that pose's own noise end the limb: on two remeshed cheburashka poses
+// whose hand tip lay on another finger, the sections from that tip were narrower at the saddle and ended well
+// before the other poses'. Throws InvalidInput when the sizes differ or growth < 0.
 std::vector<int> limb_section_ends(const std::vector<std::vector<double>>& lengths, const std::vector<int>& start,
                                    double growth);
 

@@ -33,13 +33,11 @@ double relative_error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 // What tells one surface point from another, whatever the triangulation: its distance descriptor and its bulk
-// (area within each of bulk_radii x head_radius x sqrt(area), over the area; head_bulk at head_radius itself).
-// The areas are exact for the distance's linear interpolant. Two radii (a third of head_radius and head_radius)
-// summed over whole vertex areas were used before: quantised at the edge length, the two remeshed poses' nose tips
-// of the cow's benchmark seed 5 differed by 5.7% in the smaller, and a flatter point of the muzzle won (0.050 of
-// the diagonal off). Exact at those two radii alone, the cat's sources stayed 0.11-0.19 off on some poses (the top
-// of a lowered head scores like the nose) and one of its poses got two extremities on the wrong side. The area's
-// growth over six radii tells them apart: measured over the benchmark's seeds 1-5, see docs/benchmarks.md.
+// (area within each of bulk_radii x head_radius x sqrt(area), over the area; head_bulk at head_radius
+// itself). The areas are exact for the distance's linear interpolant: summed over whole vertex areas they are
+// quantised at the edge length, and two remeshings of one nose tip then differ enough for a flatter point of
+// the muzzle to win. At two radii alone the top of a lowered head scores like the nose; the area's growth
+// over several radii tells them apart (measured: docs/tuning-log.md).
 struct PointShape {
   Eigen::VectorXd descriptor;
   std::vector<double> bulk;
@@ -142,15 +140,14 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest
 
 // Reference tips matched one-to-one to pose tips (the smaller set fully matched) by the geodesic distances
 // between tips, an isometry invariant that a per-tip descriptor lacks: a horse's nose and hind hooves have
-// near-identical distance distributions to the rest of the body (measured: the quantile descriptor alone sent
-// the nose to a hoof on 10 of 15 remeshed horse poses), but the nose is far from all four hooves and a hoof is
-// near the other hooves. Minimises, over one-to-one maps, the sum over matched pairs (i, i') of the truncated
-// relative difference of d_ref(i, i') / sqrt(A_ref) and d_pose(j, j') / sqrt(A_pose), plus per matched tip its
-// descriptor error and the log-ratios of its bulk at two radii (a muzzle is bulkier than a hoof or an ear), by
-// exhaustive depth-first search with bound (the tip sets are small: at most kMaxTips per side are considered,
-// highest centricity first). Mirror twins (left
-// and right feet) may swap; harmless here: a source on the symmetry plane is equally far from both.
-// Hand-written: a small quadratic assignment, which no available library solves.
+// near-identical distance distributions to the rest of the body (the quantile descriptor alone sends the nose
+// to a hoof), but the nose is far from all four hooves and a hoof is near the other hooves. Minimises, over
+// one-to-one maps, the sum over matched pairs (i, i') of the truncated relative difference of d_ref(i, i') /
+// sqrt(A_ref) and d_pose(j, j') / sqrt(A_pose), plus per matched tip its descriptor error and the log-ratios
+// of its bulk at two radii (a muzzle is bulkier than a hoof or an ear), by exhaustive depth-first search with
+// bound (the tip sets are small: at most kMaxTips per side are considered, highest centricity first). Mirror
+// twins (left and right feet) may swap; harmless here: a source on the symmetry plane is equally far from
+// both. Hand-written: a small quadratic assignment, which no available library solves.
 constexpr int kMaxTips = 9;
 
 // A shape cost this much lower than the current vertex's moves the source (see the refinement below); in the tip
@@ -172,9 +169,9 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
   for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j)
       unary(i, j) = shape_cost(B.shape[j], A.shape[i]);
-  // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics by up to ~20% (measured:
-  // nose to front hooves, a horse lowering its head), which a relative cost tolerates; the truncation keeps
-  // one badly distorted pair from outweighing the rest.
+  // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics in proportion to their
+  // length (a horse lowering its head shortens its nose-to-front-hoof ones), which a relative cost tolerates;
+  // the truncation keeps one badly distorted pair from outweighing the rest.
   auto pair_cost = [](double a, double b) {
     return 2.0 * std::min(0.5, std::abs(a - b) / std::max({a, b, 1e-12}));
   };
@@ -216,8 +213,7 @@ void refine_by_shape(const PoseGeometry& pose, const PointShape& source_shape, c
     // The vertex itself is the first sample.
     ShapeSample best = best_shape_sample(pose, ball, vertex, o.refine_samples - 1, 0.0, source_shape, o);
     // Only a clearly better shape (20% lower cost) moves the source at first: on a round head top every
-    // nearby vertex scores about the same, and the best of them is noise (measured without this: crane and
-    // samba sources 0.01 -> 0.03 off).
+    // nearby vertex scores about the same, and the best of them is noise (measured: docs/tuning-log.md).
     if (!(best.cost < (round == 0 ? kClearlyBetter : 1.0) * cost)) break;
     vertex = best.vertex, shape = std::move(best.shape), dist = std::move(best.distance), cost = best.cost;
   }
@@ -304,31 +300,28 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
 
   const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
-  // Trilateration: the pose vertex x minimising sum over matched tips j of ((d_pose(x, t'_j) - d_ref(s, t_j)) /
-  // d_ref(s, t_j))^2 (distances over sqrt(area)). Tips near the source are left out of the anchors: which head tip a
-  // pose detects (the nose, an ear) varies with the triangulation, so their match is the least reliable, while the
-  // distances to the far tips (feet, tail) pin the source down (measured on 15 remeshed horse poses: snapping the
-  // nose to its matched tip missed the nose by ~0.4, an ear, on 11 of them). The residuals are relative because
-  // bending changes a geodesic in proportion to its length: a cat's feet and tail, 0.7-1.5 sqrt(area) from its
-  // nose, moved the nose of a sitting or curled pose onto the top of its head, where an ear 0.2 sqrt(area) away
-  // tells the two apart. Measured on the benchmark's seeds 1-10 (docs/benchmarks.md): the cat's mean source error
-  // 0.067 -> 0.053 of the diagonal.
+  // Trilateration: the pose vertex x minimising sum over matched tips j of ((d_pose(x, t'_j) - d_ref(s, t_j))
+  // / d_ref(s, t_j))^2 (distances over sqrt(area)). Tips near the source are left out of the anchors: which
+  // head tip a pose detects (the nose, an ear) varies with the triangulation, so their match is the least
+  // reliable (snapping the nose to its matched tip often lands on an ear), while the distances to the far
+  // tips (feet, tail) pin the source down. The residuals are relative because bending changes a geodesic in
+  // proportion to its length: with absolute ones, the changes of a cat's far feet and tail moved the nose of
+  // a sitting or curled pose onto the top of its head, where the nearer ear tells the two apart (measured:
+  // docs/tuning-log.md).
   std::vector<std::pair<int, int>> anchors;
   for (const auto& [ri, pj] : pairs)
     if (ds[rt.vertex[ri]] > o.head_radius * scale) anchors.emplace_back(ri, pj);
   if (anchors.size() < 2) anchors = pairs;
   const Mesh& pm = *pose.mesh;
-  // Trimmed least squares: of n >= 4 anchors the worst residuals are dropped, so that the limbs whose bending changed
-  // their distance most cannot pull the source away (measured: a horse lowering its head shortens the
-  // nose-to-front-hoof geodesics by ~20%). Dropping (n - 1) / 2 of them (one of 4, three of 7) can also let a wrong
-  // point that fits the few anchors left win: a cat's nose went beside an ear whose distance was dropped, 0.07-0.22
-  // of the diagonal off on 8 of 9 remeshed poses (on one of them every residual at the nose is under 0.07, while the
-  // point chosen fits four anchors exactly and misses three by 0.15-0.18). So the best vertices with (n - 1) / 3 and
-  // with no residual dropped are hypotheses too; one more than refine_radius from the first replaces it if its shape
-  // (descriptor and bulk) is nearer the source's. Nearer ones are left to the refinement below (letting them compete
-  // too moved horse and synthetic sources by ~0.005 of the diagonal and raised the benchmark's triangulation
-  // invariance from 0.009 to 0.011 and from 0.006 to 0.011). Measured on the 80 remeshed poses of the shared sets:
-  // sources more than 3% off 17 -> 13, mean error 0.036 -> 0.029 (the cat 8 -> 5 of 9, cheburashka 4 -> 3 of 11).
+  // Trimmed least squares: of n >= 4 anchors the worst residuals are dropped, so that the limbs whose bending
+  // changed their distance most cannot pull the source away (a horse lowering its head shortens its
+  // nose-to-front-hoof geodesics). Dropping (n - 1) / 2 of them (one of 4, three of 7) can also let a wrong
+  // point that fits the few anchors left win: a cat's nose went beside an ear whose distance was dropped, a
+  // point that fits some anchors exactly and misses the others widely, while every residual at the nose is
+  // small. So the best vertices with (n - 1) / 3 and with no residual dropped are hypotheses too; one more
+  // than refine_radius from the first replaces it if its shape (descriptor and bulk) is nearer the source's.
+  // Nearer ones are left to the refinement below (letting them compete too moved sources that were right and
+  // made the joints less invariant to the triangulation). Measured: docs/tuning-log.md.
   const int n_anchors = static_cast<int>(anchors.size());
   std::vector<int> drops{n_anchors >= 4 ? (n_anchors - 1) / 2 : 0};
   for (int d : {n_anchors >= 4 ? (n_anchors - 1) / 3 : 0, 0})
@@ -366,14 +359,12 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
     const double c = shape_cost(sh, source_shape);
     if (c < cost) cost = c, vertex = hypothesis[h], shape = std::move(sh), dist = std::move(dh);
   }
-  // Candidates elsewhere: the trilateration's residuals can be nearly as small at other places (the back of a round
-  // head, the other side of a muzzle) as at the source, and its minimum can sit at the wrong one. The vertices whose
-  // fit is within candidate_fit_ratio of the best are sampled by farthest points, refine_radius apart and at least
-  // that far from the best fit, up to candidate_samples; the sample of nearest shape replaces the vertex if its shape
-  // is clearly nearer (20% lower cost) the source's. Measured on the remeshed poses of the ten shared sets (80 per
-  // seed): sources more than 3% of the diagonal off 10 -> 6 (seed 1) and 15 -> 13 (seed 2), mean error 0.029 ->
-  // 0.020 and 0.033 -> 0.028, with 3.7 samples per pose on average (10 on the horse). Samples without a spacing (12
-  // per pose) fixed fewer poses (7 off on seed 1) and broke others.
+  // Candidates elsewhere: the trilateration's residuals can be nearly as small at other places (the back of a
+  // round head, the other side of a muzzle) as at the source, and its minimum can sit at the wrong one. The
+  // vertices whose fit is within candidate_fit_ratio of the best are sampled by farthest points,
+  // refine_radius apart and at least that far from the best fit, up to candidate_samples; the sample of
+  // nearest shape replaces the vertex if its shape is clearly nearer (20% lower cost) the source's. Samples
+  // without a spacing fixed fewer poses and broke others (measured: docs/tuning-log.md).
   if (o.candidate_samples > 0) {
     std::vector<int> candidates;
     for (int x = 0; x < pm.num_vertices(); ++x)
@@ -388,21 +379,16 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // refine_samples vertices spread by farthest-point sampling are scored by their shape (descriptor and bulk)
   // against the source's, then again within a third of the radius around the best (refine_by_shape).
   refine_by_shape(pose, source_shape, o, vertex, shape, dist, cost);
-  // A source on a tip (the usual nose) snaps to a pose tip: tips are the best-localised points of a shape. Every
-  // pose tip competes, and the one whose shape (descriptor and bulk) is nearest the source's wins unless its cost
-  // is clearly higher (by a quarter, the reciprocal of kClearlyBetter) than the vertex found so far, which then
-  // stays. The trilateration can stop between a nose and an ear (a wolf raising its head, a Fox's ear), where the
-  // nearest tip is the ear; a pose that detects no nose tip matches an ear to it, so the matched tip alone is not
-  // trusted either (measured on the 80 remeshed poses of the shared sets: sources more than 3% of the diagonal off
-  // 22 -> 17, mean error 0.047 -> 0.039, with the tips near the trilaterated vertex and the matched one, the
-  // vertex kept unless a tip was nearer). When the pose's tips are matched wrongly (a lion turning its head: the
-  // reference's nose matched to a pose tip 0.16 of the diagonal away), the trilateration fits the wrong place as
-  // well, and the true nose is a far tip: on the lion's poses 4 and 5 of the benchmark's seed 4 its cost was 0.23
-  // and 0.26 against 0.55 and 0.22 at the vertex found. Far tips and the quarter's margin, over seeds 1-5: sources
-  // more than 3% off 6 -> 6 (seed 1) and 13 -> 12 (seed 2) of 80, the lion's on seeds 4 and 5 2 -> 0 and 2 -> 1 of
-  // 5; wrong sides 0 / 0 / 0 / 2 / 2 -> 0 on every seed; mean invariance of the ten sets 0.0083 -> 0.0079 over the
-  // five seeds. Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose tip was tried: as
-  // many poses got worse as better.
+  // A source on a tip (the usual nose) snaps to a pose tip: tips are the best-localised points of a shape.
+  // Every pose tip competes, and the one whose shape (descriptor and bulk) is nearest the source's wins
+  // unless its cost is clearly higher (by a quarter, the reciprocal of kClearlyBetter) than the vertex found
+  // so far, which then stays. The trilateration can stop between a nose and an ear (a wolf raising its head,
+  // a Fox's ear), where the nearest tip is the ear; a pose that detects no nose tip matches an ear to it, so
+  // the matched tip alone is not trusted either. When the pose's tips are matched wrongly (a lion turning its
+  // head), the trilateration fits the wrong place as well, and the true nose is a far tip whose cost can be a
+  // little higher than the vertex found: hence every tip competes, with the quarter's margin (measured:
+  // docs/tuning-log.md). Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose
+  // tip was tried: as many poses got worse as better.
   double ref_tip_d = std::numeric_limits<double>::infinity();  // the source's distance to the nearest reference tip
   for (int v : rt.vertex) ref_tip_d = std::min(ref_tip_d, ds[v]);
   if (ref_tip_d <= o.tip_snap * scale) {
@@ -452,7 +438,7 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
   const Tips& t = r.tips;
   const int n = static_cast<int>(t.vertex.size());
   // Mirror twins have near-equal distance descriptors and near-equal bulk; a cow's nose and chin have
-  // descriptors 4.6% apart but 35% different bulk.
+  // near-equal descriptors but clearly different bulk.
   auto twins = [&](int i, int j) {
     return relative_error(t.shape[i].descriptor, t.shape[j].descriptor) < o.pair_tolerance &&
            std::abs(std::log(t.shape[i].head_bulk / t.shape[j].head_bulk)) < o.pair_bulk_tolerance;
@@ -475,9 +461,9 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
     if (!paired) unpaired.push_back(i);
   }
   // With one tip left unpaired, a tip on the midline may have been taken for a twin: it can come within the
-  // tolerance of a pair's members without being either's nearest (a remeshed wolf's nose, 0.043-0.044 from its
-  // ears, which are 0.002 apart; the tail, the only unpaired tip, became the source on the benchmark's seed 5).
-  // Twins are then also each other's nearest tips by descriptor.
+  // tolerance of a pair's members without being either's nearest (a remeshed wolf's nose, near its two ears,
+  // which are much nearer each other; the tail, the only unpaired tip, became the source). Twins are then
+  // also each other's nearest tips by descriptor.
   if (unpaired.size() == 1) {
     std::vector<int> strict;
     for (int i = 0; i < n; ++i)
@@ -485,13 +471,13 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
     if (strict.size() >= 2) unpaired = strict;
   }
   if (unpaired.empty()) return r;
-  // A tip whose twin went undetected, or whose twin's bulk a triangulation moved, is unpaired but off the symmetry
-  // plane: a remeshed cow's horns (bulk 0.0023 against 0.0033 of the area, beyond pair_bulk_tolerance) were ends
-  // of its axis. Geodesic distances are nearly invariant to the pose, so a tip on the plane is equally far from
-  // both members of every mutual pair of twins: measured 0.001-0.015 of their mean on the noses, chins and tails of
-  // the cow and the wolf (up to 0.068 on the Fox's tail), 0.30-0.33 on the cow's horns. Pairs with a member within
-  // one end's reach of the tip are left out: its local shape decides those distances (a remeshed wolf's ear and
-  // lower jaw were taken for twins, and its nose was 0.33 apart from them).
+  // A tip whose twin went undetected, or whose twin's bulk a triangulation moved, is unpaired but off the
+  // symmetry plane: a remeshed cow's horns, their bulks beyond pair_bulk_tolerance, were ends of its axis.
+  // Geodesic distances are nearly invariant to the pose, so a tip on the plane is equally far from both
+  // members of every mutual pair of twins, to a small fraction of their mean, and a horn is not (measured:
+  // docs/tuning-log.md). Pairs with a member within one end's reach of the tip are left out: its local shape
+  // decides those distances (a remeshed wolf's ear and lower jaw were taken for twins, and its nose was not
+  // equally far from them).
   const double reach = o.end_radius * o.head_radius * std::sqrt(g.area);
   std::vector<int> midline;
   for (int i : unpaired) {
@@ -506,12 +492,12 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
     if (asymmetry < o.midline_tolerance) midline.push_back(i);
   }
   if (!midline.empty()) unpaired = midline;
-  // Unpaired tips near each other are one end of the body (a cow's nose and chin, one to two head radii apart; two
-  // tips of a remeshed lion's head): a second tip of the head is then no other end of the axis, and a head with two
-  // tips is still one end when the retry in choose_source is decided. An end is
-  // its most persistent tip (its tip of lowest mean distance instead put the lion's source beside its nose on the
-  // remeshed reference, not on the given one: triangulation invariance 0.0044 -> 0.0071 over seeds 1-10).
-  // Hand-written union-find over a handful of tips.
+  // Unpaired tips near each other are one end of the body (a cow's nose and chin, one to two head radii
+  // apart; two tips of a remeshed lion's head): a second tip of the head is then no other end of the axis,
+  // and a head with two tips is still one end when the retry in choose_source is decided. An end is its most
+  // persistent tip (its tip of lowest mean distance instead put the lion's source beside its nose on a
+  // remeshed reference and not on the given one; measured: docs/tuning-log.md). Hand-written union-find over
+  // a handful of tips.
   const int u = static_cast<int>(unpaired.size());
   std::vector<int> root(u);
   for (int i = 0; i < u; ++i) root[i] = i;
@@ -537,13 +523,12 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
   if (!o.is_valid(&why)) throw InvalidInput("map source options: " + why);
   AxisEnds a = axis_ends(g, o, o.farthest_samples);
   if (a.tips.vertex.empty()) throw InvalidInput("choose_source: the shape has no protrusion tip");
-  // A body's axis has two ends. With fewer, a tip may be hidden by the sampling: a sample on a tip lowers that
-  // tip's centricity (its distance to itself is 0), and with six samples a remeshed wolf's nose, sampled first, was
-  // no maximum at all; its tail was the only unpaired tip and became the source (the benchmark's seed 6, 0.79 of
-  // the diagonal from the nose). The tips are then found again with retry_samples. Not always: with twelve, a
-  // horse's upper and lower lip are two look-alike tips, taken for twins, and its tail was the only end; and the
-  // mapping keeps six (with twelve there the cat's and the lion's mean source errors went 0.053 -> 0.068 and
-  // 0.016 -> 0.032 over the benchmark's seeds 1-10).
+  // A body's axis has two ends. With fewer, a tip may be hidden by the sampling: a sample on a tip lowers
+  // that tip's centricity (its distance to itself is 0), and a remeshed wolf's nose, sampled first, was no
+  // maximum at all; its tail was the only unpaired tip and became the source. The tips are then found again
+  // with retry_samples. Not always: with more samples a horse's upper and lower lip are two look-alike tips,
+  // taken for twins, and its tail was the only end; and the mapping keeps farthest_samples (more samples
+  // there made the mapped sources worse; measured: docs/tuning-log.md).
   int samples = o.farthest_samples;
   if (a.ends.size() < 2 && o.retry_samples != o.farthest_samples) {
     AxisEnds b = axis_ends(g, o, o.retry_samples);
@@ -569,15 +554,12 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
     tips_of(a.ends[0]);
     return {t.vertex[a.ends[0].eldest], why_this.str()};
   }
-  // The ends of the body's axis, a head and a tail, are the two ends farthest apart (geodesic distance between
-  // their most persistent tips, the mean of both directions). Low bumps on the axis (a cow's udder, persistence 0.22
-  // against the head's 0.42; its rump) lie between them: measured on the cow, the udder 0.95 x sqrt(area) from the
-  // nose and 0.46 from the tail, which are 1.18 apart. So are the tips of a limb whose twin went undetected: on a
-  // coarse remeshing of the running Fox (the benchmark's seed 1 with --edge-jitter 0.3, 1.14 times the base edge length),
-  // two front paws near the symmetry plane were ends, and more persistent than the nose (0.35 and 0.29 against
-  // 0.086); the two most persistent ends, the rule before, were its tail and a paw, and the paw became the source
-  // (the mean source error 0.45 of the diagonal, 19 of 35 extremities on the wrong side). Its tail and nose are
-  // 1.45 apart, the paws 1.23-1.30 from the tail.
+  // The ends of the body's axis, a head and a tail, are the two ends farthest apart (geodesic distance
+  // between their most persistent tips, the mean of both directions). Low bumps on the axis (a cow's udder,
+  // its rump) lie between them. So do the tips of a limb whose twin went undetected: on a coarse remeshing of
+  // the running Fox, two front paws near the symmetry plane were ends, more persistent than the nose; the two
+  // most persistent ends, the rule before, were its tail and a paw, and the paw became the source
+  // (docs/tuning-log.md). Its tail and nose are farther apart than either paw is from the tail.
   size_t e0 = 0, e1 = 1;
   double axis_length = -1.0;
   for (size_t i = 0; i < a.ends.size(); ++i)
@@ -586,9 +568,9 @@ AutoSource choose_source(const PoseGeometry& g, const MapSourceOptions& o) {
       const double d = 0.5 * (t.distance[p][t.vertex[q]] + t.distance[q][t.vertex[p]]);
       if (d > axis_length) axis_length = d, e0 = i, e1 = j;
     }
-  // Of the two, the head is the one nearer the rest of the body: a tail reaches farther out. Measured on cow, horse,
-  // cat, lion, wolf, Fox and the horse gallop: the head's mean geodesic distance to the surface is 6-30% below the
-  // tail's (the Fox's bushy tail is even bulkier than its head, so bulk cannot decide).
+  // Of the two, the head is the one nearer the rest of the body: a tail reaches farther out, so the head's
+  // mean geodesic distance to the surface is the lower (measured: docs/tuning-log.md). The Fox's bushy tail
+  // is even bulkier than its head, so bulk cannot decide.
   const bool first = t.mean_distance[a.ends[e0].eldest] <= t.mean_distance[a.ends[e1].eldest];
   const AxisEnd &head = first ? a.ends[e0] : a.ends[e1], &tail = first ? a.ends[e1] : a.ends[e0];
   why_this << "vertex " << t.vertex[head.eldest] << " is at the end nearer the body (mean geodesic distance "

@@ -68,10 +68,9 @@ std::vector<MirrorOrientation> mirror_orientation(const PoseGeometry& g, const E
 // A pose's assignment nearly ties for two extremities when swapping them raises its cost by less than this.
 constexpr double kAmbiguity = 0.35;
 
-// Weight of the cross-distance cue against the orientation votes (the vote of a settled pair with a clear
-// reading is 0.2-2.8). Measured on the remeshed crane and samba poses (3 benchmark seeds and the tests'
-// remeshing), whose feet swapped sides in 2 poses each: every side right from 3 to 10; 2 leaves 2 of the
-// samba's feet wrong, 15 swaps 4 of the horse gallop's hooves.
+// Weight of the cross-distance cue against the orientation votes: large enough to decide a human's feet,
+// which read no clear orientation, not so large that it swaps a galloping horse's hooves (measured:
+// docs/tuning-log.md).
 constexpr double kCrossWeight = 5.0;
 
 // A cluster of nearly tied extremities is assigned again when another permutation of its candidates has at
@@ -139,9 +138,8 @@ ReferenceExtremities reference_extremities(const PoseGeometry& ref, int ref_sour
   // hooves, the top of a dancer's head for its hands). So the orientation is also read from every other
   // extremity. On a symmetric pose a landmark's own mirror twin reads the same sign (a reflection reverses
   // the orientation and swaps the pair), so no landmark has to be told from its twin first. Posed
-  // asymmetrically, twins can read opposite signs (a dancer's hands for its feet, in 5 of 6 samba poses
-  // examined); the votes then weigh how clear each reading is, and a human's feet stay the weak case (4 of 28
-  // wrong on the samba, 4 of 28 on the crane).
+  // asymmetrically, twins can read opposite signs (a dancer's hands for its feet, in most samba poses); the
+  // votes then weigh how clear each reading is, and a human's feet stay the weak case.
   for (size_t k = 0; k < pairs.size(); ++k) {
     MirrorPair p = pairs[k];
     const Eigen::VectorXd field = orientation_field(ref, r.distance[p.a], r.distance[p.b]);

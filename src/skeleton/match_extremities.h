@@ -7,19 +7,15 @@
 //   |g_j / sqrt(A_k) - g_i / sqrt(A_0)| / (g_i / sqrt(A_0))   (geodesic distance to the source, scale-free)
 // + |D_j - D_i| / |D_i|                                        (geodesic distance quantiles from the point)
 // minimised by an assignment. Both terms are isometry-invariant, so a matched pair is the same limb tip;
-// mirror twins (left/right) have identical costs and are then told apart by the surface orientation: the
-// sign of  sum over faces near a landmark of  A_f n_f . (grad d_a x grad d_b)  (an intrinsic quantity that
-// flips under reflection and survives bending; mirror_orientation below) must be the reference's. The landmarks
-// are the source and every other extremity, each voting with the orientation's clarity there. The pairs are
-// decided one at a time, the clearest vote first, and each later one also by its geodesic distances to the members
-// of the pairs decided before it (a reflection swaps every pair, so these tell a straight assignment from a crossed
-// one; a human's feet have no clear orientation, but their distances to the hands have). Measured on the remeshed
-// poses of the ten shared sets (407 extremity-pose pairs per benchmark seed, sides known from the original poses'
-// shared triangulation): 104 on the wrong side with the source alone and twins only in groups of exactly two; 8
-// with every extremity voting (crane and samba, 4 each, on each of seeds 1-3); with the cross distances 0 on seeds 1
-// and 2, 2 on seed 3 (a cat pose whose source was mapped 0.12 of the diagonal off). With the distances compared by
-// squared differences (the sums of absolute ones can tie): 0 on every one of the benchmark's seeds 1-10, and at
-// --edge-jitter 0.3 2 -> 0 over seeds 1-10 (the samba's seed 4).
+// mirror twins (left/right) have identical costs and are then told apart by the surface orientation: the sign
+// of  sum over faces near a landmark of  A_f n_f . (grad d_a x grad d_b)  (an intrinsic quantity that flips
+// under reflection and survives bending; mirror_orientation below) must be the reference's. The landmarks are
+// the source and every other extremity, each voting with the orientation's clarity there. The pairs are
+// decided one at a time, the clearest vote first, and each later one also by its geodesic distances to the
+// members of the pairs decided before it (a reflection swaps every pair, so these tell a straight assignment
+// from a crossed one; a human's feet have no clear orientation, but their distances to the hands have). The
+// distances are compared by squared differences, since the sums of absolute ones can tie (measured:
+// docs/tuning-log.md).
 
 #pragma once
 
@@ -43,15 +39,14 @@ struct ExtremityMatch {
   Eigen::VectorXd from_source;
 };
 
-// Orientation of the extremities a, b seen from the source s, in balls of the given radii around s: per radius,
-// value = sum over the faces whose mean distance to s is below it of A_f n_f . (grad d_a x grad d_b), and
-// confidence = |value| / the same sum of |n_f . (grad d_a x grad d_b)|, in [0, 1] (1: the cross product has one
-// sign all over the ball). No single radius works for every shape (measured on 178 pose-pairs with known sides:
-// 0.5 of the pair's distance to the source, this stage's first choice, had 35 wrong; 0.05-0.15 had 17-19 wrong,
-// most on the horse gallop and the Fox), so the reference picks, per mirror pair, the radius where its
+// Orientation of the extremities a, b seen from the source s, in balls of the given radii around s: per
+// radius, value = sum over the faces whose mean distance to s is below it of A_f n_f . (grad d_a x grad d_b),
+// and confidence = |value| / the same sum of |n_f . (grad d_a x grad d_b)|, in [0, 1] (1: the cross product
+// has one sign all over the ball). No single radius works for every shape (large and small balls each fail on
+// some, most on the horse gallop and the Fox), so the reference picks, per mirror pair, the radius where its
 // orientation is clearest (among 0.12-0.75 of that distance: smaller balls are upset by a mapped source a few
-// local radii off), and every pose is read at that radius (3 wrong of 178, all on the two human
-// figures, whose source at the top of the head sees left and right in opposite directions).
+// local radii off), and every pose is read at that radius. The human figures stay the weak case: their source
+// at the top of the head sees left and right in opposite directions (measured: docs/tuning-log.md).
 struct MirrorOrientation {
   double value = 0.0;
   double confidence = 0.0;

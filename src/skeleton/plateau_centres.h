@@ -1,11 +1,11 @@
 // A joint at the centre of its score's plateau, not at its highest point (ExtractOptions::plateau_fraction,
 // SPEC stage 6, between the score's maxima and the placement at kinks).
 //
-// Why: along a neck or a spine that bends evenly over a long stretch, the score is a broad bump, and its highest
-// point moves with the triangulation's noise. Measured on the Fox (the benchmark's seed 8): along its head-to-neck
-// branch the score stays within 20% of its peak over isovalues 0.38-0.44 of f on both triangulations, but peaks at
-// 0.425 as given and at 0.395 remeshed, and the neck joint lands 0.035 of the diagonal apart. The middle of the
-// bump does not hinge on which of its points is a few hundredths higher.
+// Why: along a neck or a spine that bends evenly over a long stretch, the score is a broad bump, and its
+// highest point moves with the triangulation's noise: along a Fox's head-to-neck branch the score's plateau
+// is the same as given and remeshed, but it peaks at different ends of it, and the neck joint moved with the
+// peak (docs/tuning-log.md). The middle of the bump does not hinge on which of its points is a few hundredths
+// higher.
 #pragma once
 
 #include <vector>

@@ -116,7 +116,7 @@ SkeletonTree skeleton_tree(const ReebGraph& g, int source_vertex, const std::vec
   // A branch left with a single child once the unlabelled spurs are gone (a small maximum off the neck, a
   // boundary loop's saddle on the head) continues into that child: one branch, whose far end is the child's.
   // Kept apart, the first piece carried the leaf set and ended at the spur's saddle, so the junction of the
-  // limbs below sat there (measured: the wolf's shoulders' junction on its head, 0.1 of the diagonal off).
+  // limbs below sat there (the wolf's shoulders' junction on its head).
   for (bool merged = true; merged;) {
     merged = false;
     for (size_t b = 0; b < t.branches.size() && !merged; ++b) {

@@ -1,12 +1,12 @@
 // A joint where a bone would leave its limb (ExtractOptions::bone_exit_radii, SPEC stage 6 after the joints are
 // placed at kinks).
 //
-// Why: a branch's joints are the peaks of its score, and a peak on the rising flank of a higher one is suppressed
-// by it (ExtractOptions::suppression). Whether the flank rises above the smaller peak within the window hinges on a
-// few hundredths of the score, so one triangulation keeps the peak and another loses it (measured: a cat's tail, 4
-// joints as given and 3 remeshed on the benchmark's seeds 7, 10 and 12; the score's two peaks 0.50 / 0.76 on
-// both). The geometry decides it instead: in the pose that curls the tail, the centres of its isocurves lie 1.4
-// local radii from the bone that skips the lost joint, outside the tail, and 0.33 radii from the two bones with it.
+// Why: a branch's joints are the peaks of its score, and a peak on the rising flank of a higher one is
+// suppressed by it (ExtractOptions::suppression). Whether the flank rises above the smaller peak within the
+// window hinges on a few hundredths of the score, so one triangulation keeps the peak and another loses it (a
+// cat's tail lost a joint on some remeshings; docs/tuning-log.md). The geometry decides it instead: in the
+// pose that curls the tail, the centres of its isocurves lie more than a local radius from the bone that
+// skips the lost joint, outside the tail, and well within a radius of the two bones with it.
 #pragma once
 
 #include <Eigen/Core>

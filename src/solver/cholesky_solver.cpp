@@ -18,10 +18,9 @@ namespace hskel {
 namespace {
 
 // Flushes denormal numbers to zero while it lives. The factor of a Laplacian pinned at a few vertices fills
-// in with entries that decay into the denormal range, which the FPU handles ~100x slower: measured on a
-// 11.4k-vertex horse, the factorisation takes 34 ms with denormals and 16 ms without. Values that small
-// (< 2.2e-308) are far below round-off, so flushing them does not change the solution. Only the
-// factorisation runs under it: the heat method's solves need their tiny values.
+// in with entries that decay into the denormal range, which the FPU handles many times more slowly (measured:
+// docs/tuning-log.md). Values that small (< 2.2e-308) are far below round-off, so flushing them does not
+// change the solution. Only the factorisation runs under it: the heat method's solves need their tiny values.
 class FlushDenormals {
  public:
 #if defined(__SSE2__)
@@ -53,8 +52,9 @@ Eigen::VectorXi elimination_order(const Eigen::SparseMatrix<double>& A) {
 struct CholeskySolver::Impl {
   std::vector<int> free_index;   // position in x of each free unknown
   Eigen::SparseMatrix<double> A_IC;
-  // LLT: measured ~10-30% faster than LDLT here. The free unknowns are numbered in the elimination order
-  // (given, or elimination_order() of A), so they are factored as they come (natural ordering).
+  // LLT: faster than LDLT here (measured: docs/tuning-log.md). The free unknowns are numbered in the
+  // elimination order (given, or elimination_order() of A), so they are factored as they come (natural
+  // ordering).
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt;
 #ifdef HSKEL_HAVE_CHOLMOD
   std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> cholmod;

@@ -24,15 +24,11 @@
 namespace hskel {
 
 struct HeatGeodesicOptions {
-  // Diffusion time t = (t_factor * h)^2; 1 is the value recommended by Crane et al. for h the mean spacing.
-  // h is the area-weighted mean edge length of the triangulation (area_weighted_edge_length), the same as the
-  // mean edge length on a uniform mesh. The count-weighted mean is set by the small faces crowded into a sculpted
-  // mesh's details and made t too short for the rest of it: heat distances on lion and cat as given were about 4%
-  // shorter than on their remeshings at the far end, under 1% after (cat -4.5% -> -0.6%); the limb sections of a
-  // lion's leg at the same distance from its paw were up to 0.019 of the diagonal apart on the two, 0.006 after
-  // (docs/benchmarks.md, eighth session).
+  // Diffusion time t = (t_factor * h)^2, h the area-weighted mean edge length (area_weighted_edge_length); 1
+  // is Crane et al.'s value [hskel]. Unlike the count-weighted mean, h is the spacing over most of a sculpted
+  // mesh, so t is not too short away from its crowded details (measured: docs/tuning-log.md).
   double t_factor = 1.0;
-  // Factor L for the Poisson step here. Off when the caller solves it with its own factorisation of L
+  // Factor L for the Poisson step here [hskel]. false: the caller solves it with its own factorisation of L
   // (distance_with), which saves one factorisation per mesh.
   bool own_poisson_solver = true;
   CholeskySolverOptions solver;

@@ -1,13 +1,13 @@
 // Intrinsic Delaunay triangulation (Bobenko and Springborn 2007; Fisher et al. 2007, "An algorithm for the
 // construction of intrinsic Delaunay triangulations with applications to digital geometry processing").
 //
-// The same surface and the same vertices, but its edges are re-chosen by flips, measured by their length along
-// the surface, until every interior edge is Delaunay (its two opposite angles sum to at most pi). Its cotan
-// Laplacian has no negative weights, so the Poisson, harmonic and heat-geodesic solves give the same functions
-// on a sculpted mesh full of obtuse slivers as on a clean remeshing of it. Measured on the shared poses as given
-// (up to 60% of their faces obtuse): heat-method distances 4-5% short of the exact polyhedral geodesics at the far
-// end, against within 2% on the poses remeshed, which moved every joint placed by distance along a limb; through
-// this triangulation, within 1.6% on horse, Fox, samba and cow (docs/benchmarks.md, seventh session).
+// The same surface and the same vertices, but its edges are re-chosen by flips, measured by their length
+// along the surface, until every interior edge is Delaunay (its two opposite angles sum to at most pi). Its
+// cotan Laplacian has no negative weights, so the Poisson, harmonic and heat-geodesic solves give the same
+// functions on a sculpted mesh full of obtuse slivers as on a clean remeshing of it. On the shared poses as
+// given, many of whose faces are obtuse, heat-method distances fell short of the exact polyhedral geodesics
+// at the far end, more than on the poses remeshed, which moved every joint placed by distance along a limb;
+// through this triangulation they are as accurate as on the remeshings (measured: docs/tuning-log.md).
 //
 // Extrinsic quantities (mean curvature from L x, normals) stay on the mesh's own triangles: an intrinsic edge is
 // a geodesic across faces, not a segment in space.
@@ -31,9 +31,10 @@ struct IntrinsicTriangulation {
 };
 
 struct IntrinsicDelaunayOptions {
-  // An edge is flipped when the cotangents of its opposite angles sum to less than -tolerance.
+  // An edge is flipped when the cotangents of its opposite angles sum to less than -tolerance [hskel].
   double tolerance = 1e-10;
-  // Upper bound on flips, in flips per edge (the algorithm terminates on its own; this guards round-off).
+  // Upper bound on flips, in flips per edge [hskel]: the algorithm terminates on its own; this guards
+  // round-off.
   int max_flips_per_edge = 50;
 
   bool is_valid(std::string* why) const;
@@ -62,10 +63,9 @@ Eigen::Vector2d third_corner(double base, double from_first, double from_second)
 Eigen::VectorXd face_areas(const IntrinsicTriangulation& T);
 
 // Mean edge length weighted by area: sum over faces of area x mean side / total area (0 when every face is
-// degenerate). On a uniform mesh it is the mean edge length; on a mesh with small faces crowded into its details
-// (a sculpted face and paws) it is the spacing over most of the surface, where the count-weighted mean is not
-// (measured on the shared poses as given: 1.5-2x the mean edge on horse, cat, lion, wolf and cow; 1.02x on their
-// remeshings).
+// degenerate). On a uniform mesh it is the mean edge length; on a mesh with small faces crowded into its
+// details (a sculpted face and paws) it is the spacing over most of the surface, where the count-weighted
+// mean is not (measured: docs/tuning-log.md).
 double area_weighted_edge_length(const IntrinsicTriangulation& T);
 
 }  // namespace hskel

@@ -1,8 +1,8 @@
-// Area of a sublevel set {x : u(x) <= level} of a per-vertex field u, taken as linear over each triangle: whole
-// triangles below the level, cut ones clipped exactly along the level line. Summing the areas of the vertices
-// with u <= level instead quantises the answer at the edge length, so that two triangulations of one surface
-// disagree by a ring of vertex areas (measured: 5.7% between two remeshed cow noses, within 0.05 sqrt(area) of
-// them; see map_source.h).
+// Area of a sublevel set {x : u(x) <= level} of a per-vertex field u, taken as linear over each triangle:
+// whole triangles below the level, cut ones clipped exactly along the level line. Summing the areas of the
+// vertices with u <= level instead quantises the answer at the edge length, so that two triangulations of one
+// surface disagree by a ring of vertex areas (on two remeshings of a cow's nose, enough to change which point
+// looks most like the nose: map_source.cpp; measured: docs/tuning-log.md).
 #pragma once
 
 #include <Eigen/Core>

@@ -18,9 +18,10 @@
 // vertex itself). In step 4 a mesh coarser than the discs is first refined around their centres
 // (constraint_max_edge), so that each disc holds rings of vertices and not its centre alone; this keeps f the
 // same function of the surface whatever the triangulation. (Step 1's disc is not refined: p only ranks the
-// extremities and sets their values, and refining it moved the cheburashka's joints; docs/benchmarks.md.) Inside a disc
-// the value moves by 1e-9 x (distance / radius) away from the centre's value, towards the outside values,
-// so the centre stays the unique extremum of f and the disc holds no spurious critical vertex.
+// extremities and sets their values, and refining it moved the cheburashka's joints; docs/tuning-log.md.)
+// Inside a disc the value moves by 1e-9 x (distance / radius) away from the centre's value, towards the
+// outside values, so the centre stays the unique extremum of f and the disc holds no spurious critical
+// vertex.
 // Domain: the connected component holding the source. Vertices of other components (the wolf's eyes) get
 // NaN in p and f, and a warning is logged.
 #pragma once
@@ -40,24 +41,21 @@
 namespace hskel {
 
 struct HarmonicFieldOptions {
-  // Relative persistence a maximum of p needs to count as an extremity (fraction of the range of p).
-  // Measured on the reference pose of the ten shared sets, as given and remeshed twice: the cheburashka's bumps
-  // reach 0.0061, the cow's udder 0.0094-0.0100, everything else is above 0.0108. The default sits in that gap
-  // (0.01 sat on the udder, which then was an extremity on one triangulation and not on another).
+  // Persistence a maximum of p needs to count as an extremity, as a fraction of the range of p [hskel]. It
+  // lies between a noisy surface's bumps and the smallest real extremity, so that a bump is not an extremity
+  // on one triangulation and not on another (docs/tuning-log.md). 0: every maximum.
   double min_persistence = 0.0075;
-  // Maxima closer than this (geodesic, as a fraction of sqrt(surface area)) to a higher one are merged.
+  // Maxima closer than this (geodesic, as a fraction of sqrt(surface area)) to a higher one are merged
+  // [paper §3.3]. 0: none merged.
   double cluster_radius = 0.1;
-  // Extremities whose geodesic distance to the source differs by at most this fraction share a value.
+  // Extremities whose geodesic distance to the source differs by at most this fraction share a value
+  // [paper §3.3].
   double symmetry_tolerance = 0.05;
-  // Radius of the constraint discs (fraction of sqrt(surface area)); 0 = single vertices as in the paper.
+  // Radius of the constraint discs (fraction of sqrt(surface area)) [hskel]; 0 = single vertices as in the
+  // paper.
   double constraint_radius = 0.015;
-  // Longest edge left within 1.5 constraint radii of a disc's centre when f is solved (fraction of the radius;
-  // 0 = no refinement). Where the mesh is coarser, harmonic_function solves on a copy refined there
-  // (refine_near.h) and reads f back at the mesh's own vertices. A disc that holds its centre vertex alone acts
-  // as a point, and the field of a point depends on the spacing around it. Measured on the shared sets (seed 1,
-  // RMS difference of f between each pose as given and remeshed, docs/benchmarks.md): the wolf (5k vertices, the
-  // disc about one edge long) 0.061 -> 0.009, the Fox 0.032 -> 0.020, the lion 0.025 -> 0.019; the horse, finer
-  // already, 0.006-0.007 -> 0.007-0.009.
+  // Longest edge left within 1.5 constraint radii of a disc's centre when f is solved, as a fraction of the
+  // radius; coarser meshes are solved on a copy refined there (refine_near.h) [hskel]. 0 = no refinement.
   double constraint_max_edge = 0.5;
   HeatGeodesicOptions geodesic;
   CholeskySolverOptions solver;

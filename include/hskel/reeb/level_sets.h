@@ -53,7 +53,7 @@ std::vector<Isocurve> level_set(const Mesh& mesh, const Eigen::VectorXd& f, doub
 
 // The isocurves of many isovalues at once: result[i] holds the curves of values[i] (any order, duplicates
 // allowed). Each triangle is visited only for the levels inside its f-range, so the cost is
-// O(F log n + number of segments), not O(F n): 200 levels on a 20k-face mesh take a few milliseconds.
+// O(F log n + number of segments), not O(F n).
 // Same inputs and exceptions as level_set().
 std::vector<std::vector<Isocurve>> level_sets(const Mesh& mesh, const Eigen::VectorXd& f,
                                               const std::vector<double>& values,

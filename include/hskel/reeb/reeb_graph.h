@@ -45,12 +45,13 @@
 namespace hskel {
 
 struct ReebGraphOptions {
-  // n: the uniform levels are fmin + (fmax - fmin) i / n for i = 1 .. n - 1. At least 2.
+  // n: the uniform levels are fmin + (fmax - fmin) i / n for i = 1 .. n - 1. At least 2 [paper §3.4].
   int num_levels = 200;
-  // Add a level just below and one just above every saddle value (see above).
+  // Add a level just below and one just above every saddle value (see above) [paper §3.4: the critical
+  // values as levels; bracketing them is hskel's]. false: the uniform levels alone.
   bool include_critical_levels = true;
   // Largest distance of a saddle level from its saddle value, as a fraction of the range of f (the level is
-  // also never more than half-way to the neighbouring vertex value). In (0, 0.5].
+  // also never more than half-way to the neighbouring vertex value). In (0, 0.5] [hskel].
   double critical_level_offset = 1e-3;
 
   bool is_valid(std::string* why) const;

@@ -5,9 +5,8 @@
 // distances to the nearest bone; here each isocurve is tied to the bone it was cut from, which makes the objective
 // smooth; the mean instead of the sum makes lambda independent of the sampling density.) The SPEC's data term
 // measures every pose's change against pose 0; at the optimum l_i is the mean over the poses, so this one measures
-// it against the mean and no pose is the hub whose noise every other pose follows. Measured, mean over three
-// remeshing seeds of the benchmark's triangulation invariance: all ten shared sets better, 0.0086 -> 0.0084 of the
-// diagonal (cat 0.0104 -> 0.0099, lion 0.0144 -> 0.0141), CD-J2J against ground truth unchanged.
+// it against the mean and no pose is the hub whose noise every other pose follows (measured:
+// docs/tuning-log.md).
 // The constraint holds exactly by construction: per pose a root position and a unit direction per bone
 // (Ceres SphereManifold), bone lengths shared by all poses, joints by forward kinematics.
 #pragma once
@@ -32,26 +31,18 @@ struct FitJointsInput {
 };
 
 struct FitJointsOptions {
-  // Weight of the term keeping joints near the Reeb-graph initialisation, relative to the data term
-  // (both in squared lengths). The data term barely resists a chain drifting sideways in every pose alike (a
-  // horse's neck drifted 0.09 off the midplane at 0.1); measured with junction_reach: 0.1 -> 1 lowers the
-  // triangulation invariance of the shared sets by 0.1-0.7% of the diagonal and the synthetic figure's mean
-  // joint error 0.0085 -> 0.0073. The data term also carries each triangulation's noise: the joints before this
-  // stage were nearer their remeshings' than after it (the benchmark's seed 1, CD-J2J between the poses as given and
-  // remeshed: the cat 0.0077 before, 0.0089 after; the cheburashka's seed 15 0.0102 / 0.0108). Measured, 1 -> 10
-  // over the benchmark's seeds 1-15: the mean invariance of the ten shared sets 0.00608 -> 0.00601 (the cat 0.0086 ->
-  // 0.0083, the cheburashka 0.0078 -> 0.0074, no set worse by more than 0.0001), CD-J2J to the truth within 0.0001 on
-  // every scored set; at --edge-jitter 0.3 (seeds 1-4) 0.0069 -> 0.0068, 8 -> 7 of 40 runs over 1%. 100 gives the
-  // same means (0.00602) with one more run over 1%.
+  // Weight of the term keeping joints near the Reeb-graph initialisation, relative to the data term (both in
+  // squared lengths) [paper §3.6]. The data term barely resists a chain drifting sideways in every pose
+  // alike, and it carries each triangulation's noise (docs/tuning-log.md). 0: the data term alone.
   double lambda = 10.0;
-  int max_iterations = 100;
-  // Stop when an iteration lowers the cost by less than this fraction (Ceres function_tolerance).
+  int max_iterations = 100;  // Ceres iterations at most [hskel]
+  // Stop when an iteration lowers the cost by less than this fraction (Ceres function_tolerance) [hskel].
   double function_tolerance = 1e-4;
   // Curves are subsampled to at most this many points per pose, and to at most this many curves per bone
-  // (evenly along the bone), which bounds the cost whatever the number of levels.
+  // (evenly along the bone), which bounds the cost whatever the number of levels [hskel].
   int max_points_per_curve = 10;
   int max_curves_per_bone = 12;
-  int num_threads = 2;
+  int num_threads = 2;  // threads of the Ceres solve [hskel]
 
   bool is_valid(std::string* why) const;
 };

@@ -29,24 +29,33 @@
 namespace hskel {
 
 struct MapSourceOptions {
-  int farthest_samples = 6;       // samples of the centricity function
-  double tip_persistence = 0.04;  // relative persistence of a tip of the centricity
-  int quantiles = 24;             // descriptor length
-  double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip
-  double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips
-  double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area)
-  double pair_bulk_tolerance = 0.2;  // choose_source: |log| of the bulk ratio (at head_radius) of mirror tips
-  int retry_samples = 12;  // choose_source: samples of the centricity when farthest_samples show one end of the body
-  // choose_source: a tip is on the symmetry plane if its geodesic distances to the two members of every mirror pair
-  // differ by less than this fraction of their mean.
+  // The paper maps the source by an intrinsic descriptor it leaves open (§3.2): every choice here is [hskel].
+  int farthest_samples = 6;       // samples of the centricity function [hskel]
+  double tip_persistence = 0.04;  // relative persistence of a tip of the centricity [hskel]; 0: every maximum
+  int quantiles = 24;             // descriptor length [hskel]
+  double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip [hskel]
+  double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips [hskel]
+  double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area) [hskel]
+  // choose_source: |log| of the bulk ratio (at head_radius) of mirror tips [hskel].
+  double pair_bulk_tolerance = 0.2;
+  // choose_source: samples of the centricity when farthest_samples show one end of the body [hskel].
+  int retry_samples = 12;
+  // choose_source: a tip is on the symmetry plane if its geodesic distances to the two members of every
+  // mirror pair differ by less than this fraction of their mean [hskel].
   double midline_tolerance = 0.15;
-  double end_radius = 2.0;  // choose_source: unpaired tips closer than this many head_radius are one end of the body
-  // Radii of the bulk, in head_radius: the shape cost adds |log| of each bulk's ratio to the reference's.
+  // choose_source: unpaired tips closer than this many head_radius are one end of the body [hskel].
+  double end_radius = 2.0;
+  // Radii of the bulk, in head_radius: the shape cost adds |log| of each bulk's ratio to the reference's
+  // [hskel].
   std::vector<double> bulk_radii{1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0, 1.5, 2.0};
-  int refine_samples = 16;         // the mapped source is refined by shape among this many vertices (0: off)
-  double refine_radius = 0.05;     // ... within this geodesic radius / sqrt(area), then within a third of it
-  int candidate_samples = 12;      // before that, up to this many vertices elsewhere whose trilateration fit is
-  double candidate_fit_ratio = 4.0;  // ... within this ratio of the best are scored by shape too (0 samples: off)
+  // The mapped source is refined by shape among this many vertices within refine_radius (geodesic, /
+  // sqrt(area)), then within a third of it [hskel]. 0: no refinement.
+  int refine_samples = 16;
+  double refine_radius = 0.05;
+  // Before that, up to candidate_samples vertices elsewhere whose trilateration fit is within
+  // candidate_fit_ratio of the best are scored by shape too [hskel]. 0 samples: none.
+  int candidate_samples = 12;
+  double candidate_fit_ratio = 4.0;
   bool is_valid(std::string* why) const;
 };
 

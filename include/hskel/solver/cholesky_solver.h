@@ -8,8 +8,8 @@
 // a mass term, as M + tL does). A singular A_II is detected and reported as SolverFailure.
 //
 // Back end: CHOLMOD (supernodal LLT) where the library was built with it and the system is large, Eigen's
-// SimplicialLLT otherwise (measured 10-30% faster than SimplicialLDLT on the horse); SimplicialLLT is the faster of the two
-// below a few tens of thousands of unknowns.
+// SimplicialLLT otherwise (faster than SimplicialLDLT; measured: docs/tuning-log.md); SimplicialLLT is the
+// faster of the two below a few tens of thousands of unknowns.
 #pragma once
 
 #include <Eigen/Core>
@@ -27,19 +27,19 @@ enum class SolverBackend {
 };
 
 struct CholeskySolverOptions {
-  SolverBackend backend = SolverBackend::automatic;
-  // With `automatic`, systems at least this large go to CHOLMOD.
+  SolverBackend backend = SolverBackend::automatic;  // [hskel]
+  // With `automatic`, systems with at least this many free unknowns go to CHOLMOD [hskel].
   int cholmod_min_size = 60000;
-  // A pivot below this fraction of the largest one marks A_II as singular.
+  // A pivot below this fraction of the largest one marks A_II as singular [hskel].
   double singular_pivot_tolerance = 1e-12;
 };
 
 // A fill-reducing elimination order of the n unknowns of a matrix's full pattern (Eigen's approximate minimum
 // degree): rank[i] is unknown i's position in it. One mesh's systems (the heat step, the Poisson steps, the
-// harmonic function) are its Laplacian's pattern, or part of it, with different vertices fixed; the order of the
-// free unknowns induced by the full one fills in no more than the full one does on them, so they share one
-// ordering instead of each computing its own (measured on the 8.6k-vertex remeshed horse: the ordering was
-// about half of each 15 ms factorisation). Throws InvalidInput for a non-square matrix.
+// harmonic function) are its Laplacian's pattern, or part of it, with different vertices fixed; the order of
+// the free unknowns induced by the full one fills in no more than the full one does on them, so they share
+// one ordering instead of each computing its own (the ordering is a large part of each factorisation;
+// measured: docs/tuning-log.md). Throws InvalidInput for a non-square matrix.
 Eigen::VectorXi elimination_order(const Eigen::SparseMatrix<double>& A);
 
 class CholeskySolver {
