@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hskel/core/error.h"
 
 namespace hskel {
@@ -19,6 +21,7 @@ Isocurve crowded_square(int crowd) {
   c.points.row(crowd) << 1.0, 0.0, 0.0;
   c.points.row(crowd + 1) << 1.0, 1.0, 0.0;
   c.points.row(crowd + 2) << 0.0, 1.0, 0.0;
+  c.center << 0.5, 0.5, 0.0;
   return c;
 }
 
@@ -36,6 +39,27 @@ TEST(ResampleIsocurve, LoopPointsAreEvenlySpacedAndCentred) {
   }
   EXPECT_NEAR(r.colwise().mean()(0), 0.5, 1e-12);
   EXPECT_NEAR(r.colwise().mean()(1), 0.5, 1e-12);
+}
+
+// A loop's samples start at its point farthest from its centre, so they do not depend on where the loop's list of
+// points begins (which the mesh's numbering decides).
+TEST(ResampleIsocurve, LoopSamplesDoNotDependOnItsFirstPoint) {
+  Isocurve c;
+  c.closed = true;
+  c.points.resize(5, 3);
+  c.points << 0, 0, 0, 1, 0, 0, 3, 0.5, 0, 1, 1, 0, 0, 1, 0;
+  c.center << 1.0, 0.5, 0.0;
+  const Eigen::MatrixX3d r = resample_isocurve(c, 7);
+  for (int shift = 1; shift < 5; ++shift) {
+    Isocurve d = c;
+    for (int i = 0; i < 5; ++i) d.points.row(i) = c.points.row((i + shift) % 5);
+    EXPECT_LT((resample_isocurve(d, 7) - r).norm(), 1e-12) << "shift " << shift;
+  }
+  // The first sample lies half a step past the farthest point, (3, 0.5), along the loop.
+  const double perimeter = 1.0 + 2.0 * std::sqrt(4.25) + 1.0 + 1.0;
+  const double step = perimeter / 7.0;
+  const Eigen::Vector3d towards = (c.points.row(3) - c.points.row(2)).normalized();
+  EXPECT_LT((r.row(0).transpose() - (c.points.row(2).transpose() + 0.5 * step * towards)).norm(), 1e-12);
 }
 
 TEST(ResampleIsocurve, OpenCurveKeepsBothEnds) {

@@ -10,7 +10,7 @@
 namespace hskel {
 
 // n points (n >= 1) at equal arc-length steps along `curve`: a loop at (i + 0.5) / n of its length from its
-// first point, an open polyline at i / (n - 1) from end to end (its midpoint when n = 1). A curve of one point
+// point farthest from its centre, an open polyline at i / (n - 1) from end to end (its midpoint when n = 1). A curve of one point
 // gives that point n times; of no point, an empty matrix. Throws InvalidInput when n < 1.
 Eigen::MatrixX3d resample_isocurve(const Isocurve& curve, int n);
 
