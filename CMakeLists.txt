@@ -28,7 +28,7 @@ target_compile_options(hskel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-un
 
 # The library: one algorithm per file pair under src/<module>/.
 file(GLOB HSKEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
-list(FILTER HSKEL_SOURCES EXCLUDE REGEX ".*/src/(remesh|peer)/.*")
+list(FILTER HSKEL_SOURCES EXCLUDE REGEX ".*/src/(remesh|peer|eval|synth)/.*")
 add_library(hskel ${HSKEL_SOURCES})
 target_include_directories(hskel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hskel
@@ -41,6 +41,13 @@ if(TARGET SuiteSparse::CHOLMOD)
   target_compile_definitions(hskel PRIVATE HSKEL_HAVE_CHOLMOD=1)
 endif()
 
+# Evaluation, not product: the metrics and ground-truth readers, the benchmark protocol with its data-set list,
+# and the synthetic figure. Used by the CLI, the tests and the CGAL peer.
+file(GLOB HSKEL_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/eval/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/synth/*.cpp)
+add_library(hskel_eval STATIC ${HSKEL_EVAL_SOURCES})
+target_link_libraries(hskel_eval PUBLIC hskel PRIVATE hskel_warnings nlohmann_json::nlohmann_json)
+
 # Optional GPL target: everything that includes CGAL lives here and only here.
 set(HSKEL_HAVE_CGAL OFF)
 if(HSKEL_WITH_CGAL)
@@ -51,7 +58,8 @@ if(HSKEL_WITH_CGAL)
     file(GLOB HSKEL_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/remesh/*.cpp
          ${CMAKE_CURRENT_SOURCE_DIR}/src/peer/*.cpp)
     add_library(hskel_cgal ${HSKEL_CGAL_SOURCES})
-    target_link_libraries(hskel_cgal PUBLIC hskel PRIVATE CGAL::CGAL CGAL::Eigen3_support hskel_warnings)
+    # hskel_eval: the peer returns an eval Skeleton (mcf_skeleton.h).
+    target_link_libraries(hskel_cgal PUBLIC hskel hskel_eval PRIVATE CGAL::CGAL CGAL::Eigen3_support hskel_warnings)
     target_compile_definitions(hskel_cgal PUBLIC HSKEL_HAVE_CGAL=1)
   else()
     message(STATUS "CGAL not found: the remesh command and remeshing tests are disabled")
@@ -63,7 +71,7 @@ if(HSKEL_BUILD_APPS)
   file(GLOB HSKEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
   add_executable(hskel_cli ${HSKEL_APP_SOURCES})
   set_target_properties(hskel_cli PROPERTIES OUTPUT_NAME hskel)
-  target_link_libraries(hskel_cli PRIVATE hskel CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
+  target_link_libraries(hskel_cli PRIVATE hskel hskel_eval CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
                         hskel_warnings)
   if(HSKEL_HAVE_CGAL)
     target_link_libraries(hskel_cli PRIVATE hskel_cgal)
@@ -81,7 +89,7 @@ if(HSKEL_BUILD_TESTS)
   # tests/ for the fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
   # skeleton/fit_joints_costs.h).
   target_include_directories(hskel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(hskel_tests PRIVATE hskel GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json Ceres::ceres
+  target_link_libraries(hskel_tests PRIVATE hskel hskel_eval GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json Ceres::ceres
                         hskel_warnings)
   if(HSKEL_HAVE_CGAL)
     target_link_libraries(hskel_tests PRIVATE hskel_cgal)
