@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "extract_options_json.h"
 #include "hskel/core/error.h"
 #include "hskel/io/write_polylines.h"
 
@@ -12,6 +13,13 @@ namespace hskel {
 namespace {
 
 nlohmann::json point(const Eigen::Vector3d& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); }
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  if (!out) throw IoError(path + ": cannot open for writing");
+  out << j.dump(1) << "\n";
+  if (!out) throw IoError(path + ": write failed");
+}
 
 std::string indexed(const std::string& dir, const char* stem, size_t k) {
   char name[64];
@@ -107,49 +115,44 @@ void write_skeleton_json(const std::string& path, const ExtractResult& r,
                  {"converged", r.fit.converged},
                  {"message", r.fit.solver_message},
                  {"bone_length_spread", r.bone_length_spread}};
-  j["options"] = {{"levels", o.reeb.num_levels},
-                  {"min_persistence", o.constraints.harmonic.min_persistence},
-                  {"cluster_radius", o.constraints.harmonic.cluster_radius},
-                  {"symmetry_tolerance", o.constraints.harmonic.symmetry_tolerance},
-                  {"constraint_radius", o.constraints.harmonic.constraint_radius},
-                  {"constraint_max_edge", o.constraints.harmonic.constraint_max_edge},
-                  {"curvature_window", o.correspondence.curvature_window},
-                  {"curvature_outlier_poses", o.score.curvature_outlier_poses},
-                  {"curvature_change",
-                   o.score.curvature_change == CurvatureChange::mean ? "mean" : "largest"},
-                  {"curvature_smoothing", o.score.curvature_smoothing},
-                  {"smoothing", o.score.smoothing},
-                  {"end_margin", o.score.end_margin},
-                  {"end_margin_taper", o.score.end_margin_taper},
-                  {"pointed_tip_ratio", o.score.pointed_tip_ratio},
-                  {"suppression", o.detection.suppression},
-                  {"joint_threshold", o.detection.threshold},
-                  {"articulation_window", o.score.articulation_window},
-                  {"articulation_tip_window", o.score.articulation_tip_window},
-                  {"articulation_scale_degrees", o.score.articulation_scale_degrees},
-                  {"joint_kink_reach", o.placement.kink_reach},
-                  {"joint_chain_reach", o.placement.chain_reach},
-                  {"bone_exit_radii", o.placement.bone_exit_radii},
-                  {"bone_exit_split_radii", o.placement.bone_exit_split_radii},
-                  {"bone_exit_bend_range_degrees", o.placement.bone_exit_bend_range_degrees},
-                  {"rigid_bend_degrees", o.placement.rigid_bend_degrees},
-                  {"plateau_fraction", o.placement.plateau_fraction},
-                  {"angle_threshold_degrees", o.topology.angle_threshold_degrees},
-                  {"mirror_tolerance", o.constraints.mirror_tolerance},
-                  {"twin_groups", o.constraints.twin_groups},
-                  {"twin_distance_tolerance", o.constraints.twin_distance_tolerance},
-                  {"limb_sections", o.correspondence.limb_sections},
-                  {"limb_section_step", o.correspondence.limb_section_step},
-                  {"limb_saddle_offset", o.correspondence.limb_saddle_offset},
-                  {"limb_growth", o.correspondence.limb_growth},
-                  {"junction_merge", o.topology.junction_merge},
-                  {"junction_reach", o.topology.junction_reach},
-                  {"lambda", o.refine.fit.lambda},
-                  {"max_extremity_mismatch", o.constraints.max_extremity_mismatch}};
-  std::ofstream out(path);
-  if (!out) throw IoError(path + ": cannot open for writing");
-  out << j.dump(1) << "\n";
-  if (!out) throw IoError(path + ": write failed");
+  j["options"] = io_detail::extract_options_json(o);
+  write_json(path, j);
+}
+
+std::vector<int> spanning_tree_parents(int num_nodes, const std::vector<std::pair<int, int>>& edges) {
+  std::vector<std::vector<int>> adjacent(num_nodes);
+  for (const auto& [a, b] : edges) {
+    if (a < 0 || b < 0 || a >= num_nodes || b >= num_nodes)
+      throw InvalidInput("spanning_tree_parents: edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                         ") is out of range for " + std::to_string(num_nodes) + " nodes");
+    adjacent[a].push_back(b), adjacent[b].push_back(a);
+  }
+  constexpr int kUnseen = -2;
+  std::vector<int> parent(num_nodes, kUnseen);
+  for (int root = 0; root < num_nodes; ++root) {
+    if (parent[root] != kUnseen) continue;
+    parent[root] = -1;
+    std::vector<int> queue{root};
+    for (size_t q = 0; q < queue.size(); ++q)
+      for (int u : adjacent[queue[q]])
+        if (parent[u] == kUnseen) parent[u] = queue[q], queue.push_back(u);
+  }
+  return parent;
+}
+
+void write_graph_skeleton_json(const std::string& path, const std::string& mesh_file,
+                               const Eigen::MatrixX3d& nodes, const std::vector<std::pair<int, int>>& edges,
+                               const std::string& peer, double seconds) {
+  using nlohmann::json;
+  const std::vector<int> parent = spanning_tree_parents(static_cast<int>(nodes.rows()), edges);
+  json j{{"format", "hskel-skeleton"}, {"version", 1}, {"poses", {mesh_file}}, {"peer", peer},
+         {"timings", {{"total", seconds}}}};
+  j["joints"] = json::array();
+  for (int i = 0; i < nodes.rows(); ++i)
+    j["joints"].push_back({{"name", "node_" + std::to_string(i)},
+                           {"parent", parent[i]},
+                           {"positions", {point(nodes.row(i).transpose())}}});
+  write_json(path, j);
 }
 
 void write_skeleton_inspection(const std::string& dir, const ExtractResult& r) {
