@@ -1,0 +1,132 @@
+#include "cli_support.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hskel/core/error.h"
+#include "hskel/io/write_mesh.h"
+#include "hskel/io/write_skeleton.h"
+#include "hskel/mesh/closest_point.h"
+#include "hskel/skeleton/extract_skeleton.h"
+
+namespace hskel::cli {
+
+Reporter make_reporter(bool verbose) {
+  Reporter r;
+  r.on_log = [verbose](LogLevel level, const std::string& m) {
+    switch (level) {
+      case LogLevel::debug:
+        if (verbose) spdlog::debug(m);
+        break;
+      case LogLevel::info:
+        spdlog::info(m);
+        break;
+      case LogLevel::warning:
+        spdlog::warn(m);
+        break;
+    }
+  };
+  r.on_progress = [verbose](const std::string& stage, double fraction) {
+    if (verbose)
+      spdlog::debug("[{}] {:.0f}%", stage, 100.0 * fraction);
+    else if (fraction >= 1.0)
+      spdlog::info("{}: done", stage);
+  };
+  return r;
+}
+
+Eigen::Vector3d parse_point(const std::string& s) {
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(s);
+  if (!(in >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !p.allFinite())
+    throw InvalidInput("--source expects X,Y,Z (three comma-separated numbers), got '" + s + "'");
+  return p;
+}
+
+int resolve_source(const Mesh& mesh, const SourceArgs& s, const Reporter& reporter) {
+  if (s.vertex >= 0) {
+    if (s.vertex >= mesh.num_vertices())
+      throw InvalidInput("--source-vertex " + std::to_string(s.vertex) + " is out of range: the mesh has " +
+                         std::to_string(mesh.num_vertices()) + " vertices");
+    return s.vertex;
+  }
+  if (!s.point.empty()) {
+    const int v = ClosestPointQuery(mesh).nearest_vertex(parse_point(s.point));
+    reporter.info("source point " + s.point + " snapped to vertex " + std::to_string(v));
+    return v;
+  }
+  throw InvalidInput("give a source point: --source-vertex N or --source X,Y,Z");
+}
+
+void write_harmonic(const std::string& out, const Mesh& mesh, const HarmonicFieldResult& r) {
+  Eigen::VectorXd constraint = Eigen::VectorXd::Constant(mesh.num_vertices(), -1.0);
+  constraint[r.source] = 0.0;
+  for (size_t k = 0; k < r.extremities.size(); ++k)
+    constraint[r.extremities[k].vertex] = static_cast<double>(k + 1);
+  write_mesh(out, mesh,
+             {{"f", r.f},
+              {"p", r.poisson},
+              {"mean_curvature", r.operators.mean_curvature},
+              {"gaussian_curvature", r.operators.gaussian_curvature},
+              {"constraint", constraint}});
+  const int n = static_cast<int>(r.extremities.size()) + 1;
+  Eigen::MatrixX3d P(n, 3);
+  Eigen::VectorXd vertex(n), value(n), group(n), geodesic(n);
+  P.row(0) = mesh.V().row(r.source);
+  vertex[0] = r.source, value[0] = 0.0, group[0] = -1.0, geodesic[0] = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const auto& e = r.extremities[k - 1];
+    P.row(k) = mesh.V().row(e.vertex);
+    vertex[k] = e.vertex, value[k] = e.value, group[k] = e.symmetry_group, geodesic[k] = e.geodesic;
+  }
+  const std::filesystem::path p(out);
+  const std::string boundary = (p.parent_path() / (p.stem().string() + ".boundary.ply")).string();
+  write_points_ply(boundary, P,
+                   {{"vertex", vertex}, {"value", value}, {"symmetry_group", group}, {"geodesic", geodesic}});
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.flush();
+  if (!out) throw IoError(path + ": cannot write");
+}
+
+void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
+                 const ExtractOptions& opts, const std::string& out_dir, double read_seconds,
+                 const Reporter& reporter) {
+  std::vector<const Mesh*> ptr;
+  for (const auto& m : meshes) ptr.push_back(&m);
+  const auto r = extract_skeleton(ptr, source, opts, reporter);
+  std::filesystem::create_directories(out_dir);
+  write_skeleton_json((std::filesystem::path(out_dir) / "skeleton.json").string(), r, files, opts,
+                      {{"read", read_seconds}});
+  write_skeleton_inspection(out_dir, r);
+  std::printf("skeleton of %zu poses -> %s/skeleton.json\n", files.size(), out_dir.c_str());
+  std::printf("  %zu joints, %zu bones, %zu branches; %zu extremities\n", r.joints.size(),
+              r.joints.empty() ? 0 : r.joints.size() - 1, r.branches.size(), r.constraints.size());
+  for (size_t k = 0; k < r.poses.size(); ++k) {
+    const auto& p = r.poses[k];
+    std::printf("  pose %2zu: %6d faces, source %6d (%s, error %.3f), Reeb %d nodes/%d key, %d contracted\n",
+                k, meshes[k].num_faces(), p.source_vertex, to_string(p.source_method), p.source_error,
+                p.reeb_nodes, p.reeb_key_nodes, p.contracted_branches);
+  }
+  std::printf(
+      "  bone-length spread across poses: %.3g (relative); optimiser: %s, cost %.4g -> %.4g in %d "
+      "iterations\n",
+      r.bone_length_spread, r.fit.converged ? "converged" : "stopped", r.fit.initial_cost, r.fit.final_cost,
+      r.fit.iterations);
+  std::printf(
+      "  seconds: read %.3f  map source %.3f  harmonic %.3f  Reeb graph %.3f  joints %.3f  optimise %.3f  "
+      "total "
+      "%.3f\n",
+      read_seconds, r.timings.map_source, r.timings.harmonic, r.timings.reeb, r.timings.joints,
+      r.timings.optimise, r.timings.total);
+}
+
+}  // namespace hskel::cli
