@@ -44,18 +44,18 @@ Command add_harmonic_command(CLI::App& app, Context& ctx) {
       ->required();
   cmd->add_option("--source-vertex", a->source.vertex, "Source vertex index");
   cmd->add_option("--source", a->source.point, "Source point X,Y,Z (snapped to the nearest vertex)");
-  cmd->add_option("--min-persistence", o.min_persistence, "Relative persistence of an extremity")
-      ->capture_default_str();
-  cmd->add_option("--cluster-radius", o.cluster_radius, "Cluster radius / sqrt(area)")->capture_default_str();
-  cmd->add_option("--symmetry-tolerance", o.symmetry_tolerance,
-                  "Relative geodesic-distance tolerance for shared boundary values")
-      ->capture_default_str();
-  cmd->add_option("--constraint-radius", o.constraint_radius,
-                  "Radius of the constraint discs / sqrt(area); 0: single vertices")
-      ->capture_default_str();
-  cmd->add_option("--constraint-max-edge", o.constraint_max_edge,
-                  "Longest edge near a constraint disc when f is solved / disc radius (finer there); 0: off")
-      ->capture_default_str();
+  // The tuning options, with their defaults shown, under "Advanced".
+  auto advanced = [cmd](const std::string& name, double& value, const std::string& help) {
+    cmd->add_option(name, value, help)->capture_default_str()->group("Advanced");
+  };
+  advanced("--min-persistence", o.min_persistence, "Relative persistence of an extremity");
+  advanced("--cluster-radius", o.cluster_radius, "Cluster radius / sqrt(area)");
+  advanced("--symmetry-tolerance", o.symmetry_tolerance,
+           "Relative geodesic-distance tolerance for shared boundary values");
+  advanced("--constraint-radius", o.constraint_radius,
+           "Radius of the constraint discs / sqrt(area); 0: single vertices");
+  advanced("--constraint-max-edge", o.constraint_max_edge,
+           "Longest edge near a constraint disc when f is solved / disc radius (finer there); 0: off");
   return {cmd, [&ctx, a] { run_harmonic(*a, ctx.reporter); }};
 }
 

@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
       cli::add_remesh_command(app, ctx),    cli::add_mcf_skeleton_command(app, ctx),
 #endif
   };
+  // Set after the subcommands exist, so that they do not inherit it.
+  app.footer(
+      "Run `hskel COMMAND --help` for a command's flags: the everyday ones first, the tuning ones (extract, "
+      "harmonic) under \"Advanced\".");
 
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_mt("hskel"));
