@@ -22,6 +22,7 @@ struct BenchmarkArgs {
   std::string data = "../shared/data", out = "benchmark-out";
   std::vector<std::string> sets;
   BenchmarkOptions options;
+  bool no_paper = false;
 };
 
 BenchmarkHooks cgal_hooks() {
@@ -45,6 +46,7 @@ void run_benchmark_command(BenchmarkArgs& a, const Reporter& reporter) {
     a.sets = shared_dataset_names();
     a.sets.push_back("synthetic");
   }
+  if (a.no_paper) a.options.paper_row = false;
   const auto t0 = std::chrono::steady_clock::now();
   const auto sets = load_shared_datasets(a.data, a.sets, reporter);
   const auto rows = run_benchmark(sets, cgal_hooks(), a.options, reporter);
@@ -78,6 +80,8 @@ Command add_benchmark_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--edge-jitter", o.edge_jitter, "Relative spread of the per-pose edge lengths")
       ->capture_default_str();
   cmd->add_option("--tolerance", o.tolerance, "Matching tolerance / bbox diagonal")->capture_default_str();
+  cmd->add_flag("--no-paper", a->no_paper,
+                "Skip the paper's method on the remeshed poses (the hskel-paper rows)");
   cmd->add_option("--keep-remeshed", o.remeshed_dir,
                   "Also write every remeshed pose, and each set's two skeletons (<set>_given.json, "
                   "<set>_remeshed.json), to this directory");

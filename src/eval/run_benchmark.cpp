@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "hskel/core/error.h"
 #include "hskel/core/peak_memory.h"
@@ -41,9 +42,18 @@ std::vector<int> joint_parents(const ExtractResult& r) {
   return parent;
 }
 
+// The paper row's options: the paper's method, on the reference and threads the other runs use.
+ExtractOptions paper_options(const ExtractOptions& extract) {
+  ExtractOptions o = ExtractOptions::paper();
+  o.reference = extract.reference;
+  o.threads = extract.threads;
+  return o;
+}
+
 // Extracts and scores one set of poses. `source` < 0: automatic.
 BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::vector<Skeleton>& truth,
-                         const BenchmarkOptions& options, const Reporter& reporter, ExtractResult* result) {
+                         const ExtractOptions& extract, double tolerance, const Reporter& reporter,
+                         ExtractResult* result) {
   BenchmarkRun run;
   run.poses = static_cast<int>(poses.size());
   for (const auto& m : poses) run.faces += m.num_faces();
@@ -53,7 +63,7 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
     for (const auto& m : poses) ptr.push_back(&m);
     const bool reset = reset_peak_memory();
     const double base_mb = resident_memory_mb();
-    *result = extract_skeleton(ptr, source, options.extract, reporter);
+    *result = extract_skeleton(ptr, source, extract, reporter);
     if (reset) run.peak_mb = peak_memory_mb() - base_mb;
     run.ran = true;
     run.joints = static_cast<int>(result->joints.size());
@@ -67,7 +77,7 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
         pred.push_back(skeleton_from_parents(result->positions[k], parent));
         diag.push_back(poses[k].bbox_diagonal());
       }
-      run.score = score_skeletons(pred, truth, diag, options.tolerance);
+      run.score = score_skeletons(pred, truth, diag, tolerance);
       run.scored = true;
     }
   } catch (const Error& e) {
@@ -118,7 +128,8 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
     const Mesh& ref = d.poses[options.extract.reference];
 
     ExtractResult given, remeshed;
-    row.given = extract_run(d.poses, d.source_vertex, d.truth, options, reporter, &given);
+    row.given =
+        extract_run(d.poses, d.source_vertex, d.truth, options.extract, options.tolerance, reporter, &given);
     reporter.info(d.name + ": " + std::to_string(d.poses.size()) + " poses as given: " +
                   (row.given.ran ? std::to_string(row.given.joints) + " joints in " +
                                        std::to_string(row.given.timings.total) + " s"
@@ -157,13 +168,27 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         if (d.source_vertex >= 0)
           source = ClosestPointQuery(poses[options.extract.reference])
                        .nearest_vertex(ref.V().row(d.source_vertex).transpose());
-        row.remeshed = extract_run(poses, source, d.truth, options, reporter, &remeshed);
+        row.remeshed =
+            extract_run(poses, source, d.truth, options.extract, options.tolerance, reporter, &remeshed);
+        if (options.paper_row) {
+          ExtractResult paper;
+          row.paper = extract_run(poses, source, d.truth, paper_options(options.extract), options.tolerance,
+                                  reporter, &paper);
+        }
+      } else if (options.paper_row) {
+        row.paper.error = row.remeshed.error;
       }
       reporter.info(d.name + ": remeshed to " + std::to_string(static_cast<int>(row.remeshed.faces)) +
                     " faces/pose: " +
                     (row.remeshed.ran ? std::to_string(row.remeshed.joints) + " joints in " +
                                             std::to_string(row.remeshed.timings.total) + " s"
                                       : "failed: " + row.remeshed.error));
+      if (options.paper_row && row.paper.ran)
+        reporter.info(d.name + ": the paper's method on the remeshed poses: " +
+                      std::to_string(row.paper.joints) + " joints in " +
+                      std::to_string(row.paper.timings.total) + " s");
+      else if (options.paper_row)
+        reporter.info(d.name + ": the paper's method on the remeshed poses failed: " + row.paper.error);
       if (row.given.ran && row.remeshed.ran) {
         double sum = 0.0;
         for (size_t k = 0; k < d.poses.size(); ++k)
@@ -260,11 +285,16 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
   markdown_line(out, head);
   markdown_line(out, std::vector<std::string>(head.size(), "---"));
   for (const auto& r : rows) {
-    // The remeshed run first (the headline), then the poses as given, then the peer.
-    for (const BenchmarkRun* run : {&r.remeshed, &r.given}) {
+    // The remeshed run first (the headline), the paper's method on the same poses, the poses as given, the
+    // peer. Invariance, source error and wrong sides compare the headline run with the given poses' run.
+    const std::pair<const BenchmarkRun*, const char*> runs[] = {{&r.remeshed, "hskel (remeshed)"},
+                                                                {&r.paper, "hskel-paper (remeshed)"},
+                                                                {&r.given, "hskel (as given)"}};
+    for (const auto& [run, label] : runs) {
       const BenchmarkRun& m = *run;
-      if (!m.ran && m.error.empty()) continue;  // not attempted (no remesher)
-      std::vector<std::string> c{r.name, run == &r.remeshed ? "hskel (remeshed)" : "hskel (as given)"};
+      if (!m.ran && m.error.empty()) continue;  // not attempted (no remesher, or no paper row)
+      const bool headline = run == &r.remeshed, remeshed = run != &r.given;
+      std::vector<std::string> c{r.name, label};
       if (!m.ran) {
         c.push_back(std::to_string(m.poses));
         c.push_back("failed: " + m.error);
@@ -275,18 +305,18 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
       const auto& t = m.timings;
       c.insert(c.end(), {std::to_string(m.poses), num(m.faces, "%.0f"), num(t.map_source), num(t.harmonic),
                          num(t.reeb), num(t.joints), num(t.optimise), "**" + num(t.total) + "**",
-                         r.paper_seconds > 0 && run == &r.remeshed ? num(r.paper_seconds / t.total, "%.0fx") : "–",
+                         r.paper_seconds > 0 && remeshed ? num(r.paper_seconds / t.total, "%.0fx") : "–",
                          num(m.peak_mb, "%.0f"),
                          std::to_string(m.joints) + (r.truth_joints ? " (" + std::to_string(r.truth_joints) + ")" : ""),
                          m.scored ? num(m.score.cd_j2j) : "–", m.scored ? directions(m.score) : "–",
                          m.scored ? num(m.score.cd_j2b) : "–",
                          m.scored ? num(m.score.cd_b2b) : "–", m.scored ? num(m.score.precision, "%.2f") : "–",
                          m.scored ? num(m.score.recall, "%.2f") : "–", num(m.length_spread, "%.1e"),
-                         run == &r.remeshed ? num(r.invariance_cd_j2j) : "–",
-                         run == &r.remeshed && std::isfinite(r.source_error_mean)
+                         headline ? num(r.invariance_cd_j2j) : "–",
+                         headline && std::isfinite(r.source_error_mean)
                              ? num(r.source_error_mean) + " / " + num(r.source_error_max)
                              : "–",
-                         run == &r.remeshed && r.wrong_sides >= 0
+                         headline && r.wrong_sides >= 0
                              ? std::to_string(r.wrong_sides) + " / " + std::to_string(r.side_checks)
                              : "–"});
       markdown_line(out, c);
@@ -310,7 +340,13 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
       markdown_line(out, q);
     }
   }
-  out << "\nStage columns are seconds of the extraction (remeshing itself not included); "
+  bool any_paper = false;
+  for (const auto& r : rows) any_paper = any_paper || r.paper.ran || !r.paper.error.empty();
+  out << "\n";
+  if (any_paper)
+    out << "\"hskel-paper\" is the paper's method (ExtractOptions::paper(): every hskel addition off) on the "
+           "same remeshed poses. ";
+  out << "Stage columns are seconds of the extraction (remeshing itself not included); "
          "\"peak MB\" is the resident memory the run added at its peak; \"paper / ours\" divides the paper's Table 1 total for the same setting by ours. CD columns are "
          "fractions of each pose's bounding-box diagonal, averaged over the poses; CD-J2J is the mean of the two "
          "directions shown next to it: truth->ours is high where a rig joint has none of ours near it, "
@@ -374,6 +410,7 @@ std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const Benchmar
                        {"remesh_seconds", finite_or_null(r.remesh_seconds)},
                        {"given", run_json(r.given)},
                        {"remeshed", run_json(r.remeshed)},
+                       {"paper", run_json(r.paper)},
                        {"invariance_cd_j2j", finite_or_null(r.invariance_cd_j2j)},
                        {"source_error", {{"mean", finite_or_null(r.source_error_mean)},
                                          {"max", finite_or_null(r.source_error_max)}}},

@@ -96,8 +96,17 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   EXPECT_TRUE(r.peer.scored);
   EXPECT_GT(r.peer.joints, 10);
   EXPECT_LT(r.peer.score.cd_j2j, 0.08);
+  // The paper's method on the same remeshed poses, scored as the others.
+  ASSERT_TRUE(r.paper.ran) << r.paper.error;
+  EXPECT_TRUE(r.paper.scored);
+  EXPECT_EQ(r.paper.poses, 3);
+  EXPECT_EQ(r.paper.faces, r.remeshed.faces);
+  EXPECT_GT(r.paper.joints, 5);
+  EXPECT_GT(r.paper.timings.total, 0.0);
+  EXPECT_LT(r.paper.length_spread, 1e-6);
 #else
   EXPECT_FALSE(r.remeshed.ran);
+  EXPECT_FALSE(r.paper.ran);
   EXPECT_TRUE(std::isnan(r.invariance_cd_j2j));
   EXPECT_TRUE(std::isnan(r.source_error_mean));
 #endif
@@ -123,15 +132,27 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   std::istringstream lines(md);
   std::string line;
   long header_bars = -1;
+  int table_lines = 0;
   while (std::getline(lines, line)) {
     if (line.empty() || line[0] != '|') continue;
+    ++table_lines;
     const long bars = std::count(line.begin(), line.end(), '|');
     if (header_bars < 0) header_bars = bars;
     EXPECT_EQ(bars, header_bars) << line;
   }
   EXPECT_GT(header_bars, 20);
 #ifdef HSKEL_HAVE_CGAL
+  EXPECT_EQ(table_lines, 2 + 4);  // header, rule; remeshed, paper, as given, peer
+  EXPECT_NE(md.find("| synthetic | hskel-paper (remeshed) | 3 |"), std::string::npos);
+  EXPECT_LT(md.find("| synthetic | hskel (remeshed) |"), md.find("| synthetic | hskel-paper (remeshed) |"));
   EXPECT_NEAR(jr["source_error"]["max"].get<double>(), r.source_error_max, 1e-12);
+  ASSERT_TRUE(jr.at("paper").at("ran").get<bool>());
+  EXPECT_EQ(jr["paper"]["joints"].get<int>(), r.paper.joints);
+  EXPECT_NEAR(jr["paper"]["score"]["cd_j2j"].get<double>(), r.paper.score.cd_j2j, 1e-12);
+#else
+  EXPECT_EQ(table_lines, 2 + 1);  // header, rule; as given
+  EXPECT_EQ(md.find("hskel-paper"), std::string::npos);
+  EXPECT_FALSE(jr.at("paper").at("ran").get<bool>());
 #endif
 }
 
@@ -181,6 +202,7 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   BenchmarkOptions o;
   o.extract.refine.enabled = false;  // speed: the optimiser is not under test here
   const auto a = run_benchmark({d}, hooks, o);
+  o.paper_row = false;  // speed: the paper row is checked on `a` below
   const std::vector<double> first = lengths;
   lengths.clear();
   run_benchmark({d}, hooks, o);
@@ -221,6 +243,18 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   ASSERT_TRUE(a[0].remeshed.ran);
   EXPECT_NEAR(a[0].invariance_cd_j2j, 0.0, 1e-9);
   EXPECT_EQ(a[0].remeshed.joints, a[0].given.joints);
+  // The paper row is ExtractOptions::paper() on those poses, scored the same way.
+  const ExtractResult p = extract_skeleton(ptr, d.source_vertex, ExtractOptions::paper());
+  std::vector<int> paper_parent;
+  for (const auto& j : p.joints) paper_parent.push_back(j.parent);
+  std::vector<Skeleton> paper_pred;
+  for (size_t k = 0; k < d.poses.size(); ++k)
+    paper_pred.push_back(skeleton_from_parents(p.positions[k], paper_parent));
+  const SkeletonScore paper_expected = score_skeletons(paper_pred, d.truth, diag, o.tolerance);
+  ASSERT_TRUE(a[0].paper.ran) << a[0].paper.error;
+  EXPECT_EQ(a[0].paper.joints, static_cast<int>(p.joints.size()));
+  EXPECT_NEAR(a[0].paper.score.cd_j2j, paper_expected.cd_j2j, 1e-12);
+  EXPECT_NEAR(a[0].paper.score.recall, paper_expected.recall, 1e-12);
 
   // remeshed_dir: the remeshed poses and both runs' skeletons, in the skeleton.json schema.
   const test::TempDir dir("hskel_bench_keep");
@@ -277,6 +311,19 @@ TEST(RunBenchmark, FailuresAreReportedPerSetOrThrown) {
   EXPECT_TRUE(rows[1].given.ran) << rows[1].given.error;
   const std::string md = benchmark_markdown(rows);
   EXPECT_NE(md.find("| mixed | hskel (as given) | 2 | failed: "), std::string::npos);
+
+  // With a remesher (here the identity) the remeshed run and the paper's method fail too, each in its row.
+  BenchmarkHooks identity;
+  identity.remesh = [](const Mesh& m, double) { return m; };
+  const auto remeshed = run_benchmark({mixed}, identity, o);
+  ASSERT_EQ(remeshed.size(), 1u);
+  EXPECT_FALSE(remeshed[0].paper.ran);
+  EXPECT_FALSE(remeshed[0].paper.error.empty());
+  const std::string md_remeshed = benchmark_markdown(remeshed);
+  EXPECT_NE(md_remeshed.find("| mixed | hskel (remeshed) | 2 | failed: "), std::string::npos);
+  EXPECT_NE(md_remeshed.find("| mixed | hskel-paper (remeshed) | 2 | failed: "), std::string::npos);
+  const auto j = nlohmann::json::parse(benchmark_json(remeshed, o));
+  EXPECT_EQ(j["rows"][0]["paper"]["error"].get<std::string>(), remeshed[0].paper.error);
 }
 
 TEST(SharedDatasets, UnknownNamesAndMissingFolder) {

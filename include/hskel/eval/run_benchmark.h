@@ -9,6 +9,8 @@
 //   - left/right: remeshed extremities on another limb than the reference's (sets whose given poses share one
 //     triangulation);
 //   - the ratio of our total to the paper's Table 1 figure where the paper has one;
+//   - the paper's method (ExtractOptions::paper(): every hskel addition off) on the same remeshed poses,
+//     scored by the same columns;
 //   - a peer (the static-mesh skeleton a user would reach for, e.g. CGAL's mean-curvature-flow skeleton) on the
 //     reference pose as given, scored by the same metrics and timed.
 // Remeshing and the peer are injected (BenchmarkHooks) so that this library stays free of the GPL CGAL target;
@@ -51,7 +53,10 @@ struct BenchmarkOptions {
   unsigned seed = 1;           // fixes the per-pose edge-length jitter
   double edge_jitter = 0.1;    // each pose's edge length is the target x (1 + edge_jitter x u), u in [-1, 1]
   double tolerance = 0.05;     // precision / recall matching tolerance, fraction of the diagonal
-  ExtractOptions extract;      // passed to every extraction
+  ExtractOptions extract;      // passed to every extraction but the paper row's
+  // Also run the paper's method on the remeshed poses (BenchmarkRow::paper): ExtractOptions::paper() with the
+  // reference and the threads of `extract`.
+  bool paper_row = true;
   // When set, every remeshed pose is written there as <set>_<pose>.obj, and where both runs of a set succeed,
   // their skeletons as <set>_given.json and <set>_remeshed.json (the skeleton.json schema).
   std::string remeshed_dir;
@@ -84,6 +89,7 @@ struct BenchmarkRow {
   double remesh_seconds = kNotMeasured;  // remeshing all poses (not part of the extraction times)
   BenchmarkRun given;          // the poses as given
   BenchmarkRun remeshed;       // every pose remeshed to its own triangulation: the headline run
+  BenchmarkRun paper;          // the paper's method on the same remeshed poses (BenchmarkOptions::paper_row)
   BenchmarkRun peer;           // the peer on the reference pose as given
   std::string peer_name;
   // Mean over poses of CD-J2J(given joints, remeshed joints) / diagonal; NaN when either run is missing.
@@ -110,10 +116,13 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
                                         const BenchmarkOptions& options = {},
                                         const Reporter& reporter = silent_reporter());
 
-// The rows as one markdown table (a row for hskel and one for the peer per set) followed by notes on the columns.
+// The rows as one markdown table followed by notes on the columns: per set, a row for each run that was
+// attempted (hskel on the remeshed poses, the paper's method on them, hskel on the poses as given, the peer).
 std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows);
 
-// The rows as JSON text: {"format":"hskel-benchmark","version":1,"rows":[...]} (NaN written as null).
+// The rows as JSON text: {"format":"hskel-benchmark","version":1,"rows":[...]} (NaN written as null). A row's
+// runs are "given", "remeshed", "paper" (the paper's method; "paper_seconds" and "paper_over_ours" are about
+// the paper's Table 1 time) and, where it ran, "peer".
 std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const BenchmarkOptions& options);
 
 }  // namespace hskel
