@@ -89,6 +89,9 @@ if(HSKEL_BUILD_TESTS)
   if(NOT HSKEL_HAVE_CGAL)
     list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/(remesh|peer)/.*")
   endif()
+  if(NOT HSKEL_BUILD_APPS)
+    list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/cli/.*")
+  endif()
   add_executable(hskel_tests ${HSKEL_TEST_SOURCES} tests/test_support.cpp)
   # tests/ for the fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
   # skeleton/fit_joints_costs.h).
@@ -100,6 +103,11 @@ if(HSKEL_BUILD_TESTS)
   endif()
   target_compile_definitions(hskel_tests PRIVATE
     HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+  if(HSKEL_BUILD_APPS)
+    # tests/cli runs the built command-line tool.
+    add_dependencies(hskel_tests hskel_cli)
+    target_compile_definitions(hskel_tests PRIVATE HSKEL_CLI_PATH="$<TARGET_FILE:hskel_cli>")
+  endif()
   include(GoogleTest)
   gtest_discover_tests(hskel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

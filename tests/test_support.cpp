@@ -124,4 +124,95 @@ std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std
 }
 #endif
 
+namespace {
+
+void expect_same_solver(const CholeskySolverOptions& a, const CholeskySolverOptions& b) {
+  EXPECT_EQ(a.backend, b.backend);
+  EXPECT_EQ(a.cholmod_min_size, b.cholmod_min_size);
+  EXPECT_EQ(a.singular_pivot_tolerance, b.singular_pivot_tolerance);
+}
+
+}  // namespace
+
+void expect_same_options(const ExtractOptions& a, const ExtractOptions& b) {
+  EXPECT_EQ(a.reference, b.reference);
+  EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.source.pose_sources, b.source.pose_sources);
+  const auto &m = a.source.map, &n = b.source.map;
+  EXPECT_EQ(m.farthest_samples, n.farthest_samples);
+  EXPECT_EQ(m.tip_persistence, n.tip_persistence);
+  EXPECT_EQ(m.quantiles, n.quantiles);
+  EXPECT_EQ(m.tip_snap, n.tip_snap);
+  EXPECT_EQ(m.pair_tolerance, n.pair_tolerance);
+  EXPECT_EQ(m.head_radius, n.head_radius);
+  EXPECT_EQ(m.pair_bulk_tolerance, n.pair_bulk_tolerance);
+  EXPECT_EQ(m.retry_samples, n.retry_samples);
+  EXPECT_EQ(m.midline_tolerance, n.midline_tolerance);
+  EXPECT_EQ(m.end_radius, n.end_radius);
+  EXPECT_EQ(m.bulk_radii, n.bulk_radii);
+  EXPECT_EQ(m.refine_samples, n.refine_samples);
+  EXPECT_EQ(m.refine_radius, n.refine_radius);
+  EXPECT_EQ(m.candidate_samples, n.candidate_samples);
+  EXPECT_EQ(m.candidate_fit_ratio, n.candidate_fit_ratio);
+  EXPECT_EQ(a.source.correct_side, b.source.correct_side);
+  EXPECT_EQ(a.source.retry, b.source.retry);
+  const auto &h = a.constraints.harmonic, &g = b.constraints.harmonic;
+  EXPECT_EQ(h.min_persistence, g.min_persistence);
+  EXPECT_EQ(h.cluster_radius, g.cluster_radius);
+  EXPECT_EQ(h.symmetry_tolerance, g.symmetry_tolerance);
+  EXPECT_EQ(h.constraint_radius, g.constraint_radius);
+  EXPECT_EQ(h.constraint_max_edge, g.constraint_max_edge);
+  EXPECT_EQ(h.geodesic.t_factor, g.geodesic.t_factor);
+  EXPECT_EQ(h.geodesic.own_poisson_solver, g.geodesic.own_poisson_solver);
+  expect_same_solver(h.geodesic.solver, g.geodesic.solver);
+  expect_same_solver(h.solver, g.solver);
+  EXPECT_EQ(a.constraints.max_extremity_mismatch, b.constraints.max_extremity_mismatch);
+  EXPECT_EQ(a.constraints.twin_groups, b.constraints.twin_groups);
+  EXPECT_EQ(a.constraints.mirror_tolerance, b.constraints.mirror_tolerance);
+  EXPECT_EQ(a.constraints.twin_distance_tolerance, b.constraints.twin_distance_tolerance);
+  EXPECT_EQ(a.reeb.num_levels, b.reeb.num_levels);
+  EXPECT_EQ(a.reeb.include_critical_levels, b.reeb.include_critical_levels);
+  EXPECT_EQ(a.reeb.critical_level_offset, b.reeb.critical_level_offset);
+  const auto &c = a.correspondence, &d = b.correspondence;
+  EXPECT_EQ(c.curvature_window, d.curvature_window);
+  EXPECT_EQ(c.limb_sections, d.limb_sections);
+  EXPECT_EQ(c.limb_section_step, d.limb_section_step);
+  EXPECT_EQ(c.limb_saddle_offset, d.limb_saddle_offset);
+  EXPECT_EQ(c.limb_growth, d.limb_growth);
+  const auto &s = a.score, &t = b.score;
+  EXPECT_EQ(s.curvature_change, t.curvature_change);
+  EXPECT_EQ(s.curvature_outlier_poses, t.curvature_outlier_poses);
+  EXPECT_EQ(s.curvature_smoothing, t.curvature_smoothing);
+  EXPECT_EQ(s.smoothing, t.smoothing);
+  EXPECT_EQ(s.articulation_weight, t.articulation_weight);
+  EXPECT_EQ(s.articulation_window, t.articulation_window);
+  EXPECT_EQ(s.articulation_tip_window, t.articulation_tip_window);
+  EXPECT_EQ(s.articulation_scale_degrees, t.articulation_scale_degrees);
+  EXPECT_EQ(s.end_margin, t.end_margin);
+  EXPECT_EQ(s.end_margin_taper, t.end_margin_taper);
+  EXPECT_EQ(s.pointed_tip_ratio, t.pointed_tip_ratio);
+  EXPECT_EQ(a.detection.suppression, b.detection.suppression);
+  EXPECT_EQ(a.detection.threshold, b.detection.threshold);
+  const auto &p = a.placement, &q = b.placement;
+  EXPECT_EQ(p.plateau_fraction, q.plateau_fraction);
+  EXPECT_EQ(p.kink_reach, q.kink_reach);
+  EXPECT_EQ(p.chain_reach, q.chain_reach);
+  EXPECT_EQ(p.bone_exit_radii, q.bone_exit_radii);
+  EXPECT_EQ(p.bone_exit_split_radii, q.bone_exit_split_radii);
+  EXPECT_EQ(p.bone_exit_bend_range_degrees, q.bone_exit_bend_range_degrees);
+  EXPECT_EQ(p.rigid_bend_degrees, q.rigid_bend_degrees);
+  EXPECT_EQ(a.topology.branch_root_joints, b.topology.branch_root_joints);
+  EXPECT_EQ(a.topology.junction_merge, b.topology.junction_merge);
+  EXPECT_EQ(a.topology.junction_reach, b.topology.junction_reach);
+  EXPECT_EQ(a.topology.angle_threshold_degrees, b.topology.angle_threshold_degrees);
+  EXPECT_EQ(a.refine.enabled, b.refine.enabled);
+  const auto &f = a.refine.fit, &e = b.refine.fit;
+  EXPECT_EQ(f.lambda, e.lambda);
+  EXPECT_EQ(f.max_iterations, e.max_iterations);
+  EXPECT_EQ(f.function_tolerance, e.function_tolerance);
+  EXPECT_EQ(f.max_points_per_curve, e.max_points_per_curve);
+  EXPECT_EQ(f.max_curves_per_bone, e.max_curves_per_bone);
+  EXPECT_EQ(f.num_threads, e.num_threads);
+}
+
 }  // namespace hskel::test

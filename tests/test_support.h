@@ -11,6 +11,7 @@
 
 #include "hskel/eval/shared_datasets.h"
 #include "hskel/mesh/mesh.h"
+#include "hskel/skeleton/extract_options.h"
 #include "hskel/synth/synthetic_figure.h"
 
 namespace hskel::test {
@@ -39,6 +40,9 @@ std::vector<Mesh> remesh_like_the_benchmark(const BenchmarkDataset& d, const std
 std::vector<Eigen::Vector3d> turned_path(const std::vector<std::pair<int, double>>& turns, int positions = 41);
 // One turn of `degrees` at position `bend`.
 std::vector<Eigen::Vector3d> bent_path(int bend, double degrees, int positions = 41);
+
+// EXPECT_EQ on every field of two ExtractOptions (exactly: they are compared after a round trip through a file).
+void expect_same_options(const ExtractOptions& a, const ExtractOptions& b);
 
 // Absolute path of a file under ../shared/data, or "" when it does not exist (a newcomer's clone).
 std::string shared_data(const std::string& relative);
