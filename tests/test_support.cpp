@@ -143,6 +143,7 @@ void expect_same_options(const ExtractOptions& a, const ExtractOptions& b) {
   EXPECT_EQ(m.tip_persistence, n.tip_persistence);
   EXPECT_EQ(m.quantiles, n.quantiles);
   EXPECT_EQ(m.tip_snap, n.tip_snap);
+  EXPECT_EQ(m.tip_cluster_radius, n.tip_cluster_radius);
   EXPECT_EQ(m.pair_tolerance, n.pair_tolerance);
   EXPECT_EQ(m.head_radius, n.head_radius);
   EXPECT_EQ(m.pair_bulk_tolerance, n.pair_bulk_tolerance);

@@ -32,6 +32,7 @@ void for_each_field(O& o, F&& field) {
   field("source/map/tip_persistence", m.tip_persistence);
   field("source/map/quantiles", m.quantiles);
   field("source/map/tip_snap", m.tip_snap);
+  field("source/map/tip_cluster_radius", m.tip_cluster_radius);
   field("source/map/pair_tolerance", m.pair_tolerance);
   field("source/map/head_radius", m.head_radius);
   field("source/map/pair_bulk_tolerance", m.pair_bulk_tolerance);

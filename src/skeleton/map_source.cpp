@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 
 #include "hskel/core/error.h"
@@ -17,12 +18,18 @@ namespace hskel {
 
 const char* to_string(SourceMethod method) {
   switch (method) {
-    case SourceMethod::given: return "given";
-    case SourceMethod::automatic: return "automatic";
-    case SourceMethod::identical_connectivity: return "identical-connectivity";
-    case SourceMethod::descriptor: return "descriptor";
-    case SourceMethod::descriptor_other_side: return "descriptor, other side";
-    case SourceMethod::descriptor_mapped_again: return "descriptor, mapped again";
+    case SourceMethod::given:
+      return "given";
+    case SourceMethod::automatic:
+      return "automatic";
+    case SourceMethod::identical_connectivity:
+      return "identical-connectivity";
+    case SourceMethod::descriptor:
+      return "descriptor";
+    case SourceMethod::descriptor_other_side:
+      return "descriptor, other side";
+    case SourceMethod::descriptor_mapped_again:
+      return "descriptor, mapped again";
   }
   return "unknown";
 }
@@ -59,8 +66,8 @@ PointShape point_shape(const PoseGeometry& g, const Eigen::VectorXd& distance, c
   return p;
 }
 
-// Dissimilarity of a point's shape to a reference point's: the descriptor's relative error plus the log-ratios of
-// the bulks.
+// Dissimilarity of a point's shape to a reference point's: the descriptor's relative error plus the
+// log-ratios of the bulks.
 double shape_cost(const PointShape& p, const PointShape& ref) {
   double cost = relative_error(p.descriptor, ref.descriptor);
   for (size_t i = 0; i < p.bulk.size() && i < ref.bulk.size(); ++i)
@@ -68,8 +75,9 @@ double shape_cost(const PointShape& p, const PointShape& ref) {
   return cost;
 }
 
-// The vertex of `pool` whose shape is nearest the source's, among up to `samples` of them picked by farthest points
-// (Euclidean) from `from` (itself no sample), each more than `spacing` from `from` and the samples before it.
+// The vertex of `pool` whose shape is nearest the source's, among up to `samples` of them picked by farthest
+// points (Euclidean) from `from` (itself no sample), each more than `spacing` from `from` and the samples
+// before it.
 struct ShapeSample {
   int vertex = -1;
   double cost = std::numeric_limits<double>::infinity();
@@ -84,7 +92,8 @@ ShapeSample best_shape_sample(const PoseGeometry& pose, const std::vector<int>& 
   for (size_t i = 0; i < pool.size(); ++i) nearest[i] = (m.V().row(pool[i]) - m.V().row(from)).squaredNorm();
   ShapeSample best;
   for (int n = 0; n < samples && !pool.empty(); ++n) {
-    const size_t far = static_cast<size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    const size_t far =
+        static_cast<size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
     if (!(nearest[far] > spacing * spacing)) break;
     const int x = pool[far];
     for (size_t i = 0; i < pool.size(); ++i)
@@ -92,24 +101,38 @@ ShapeSample best_shape_sample(const PoseGeometry& pose, const std::vector<int>& 
     Eigen::VectorXd dx = pose.geodesic->distance({x});
     PointShape sx = point_shape(pose, dx, o);
     const double c = shape_cost(sx, source_shape);
-    if (c < best.cost) best.cost = c, best.vertex = x, best.shape = std::move(sx), best.distance = std::move(dx);
+    if (c < best.cost)
+      best.cost = c, best.vertex = x, best.shape = std::move(sx), best.distance = std::move(dx);
   }
   return best;
 }
 
 struct Tips {
   std::vector<int> vertex;
-  std::vector<Eigen::VectorXd> distance;    // geodesic distance field from each tip
-  std::vector<PointShape> shape;            // its descriptor and bulk (the fine bulk tells an ear from a muzzle)
-  std::vector<double> persistence;          // of the tip as a maximum of the centricity, relative
-  std::vector<double> mean_distance;        // area-weighted mean geodesic distance from the tip / sqrt(area)
+  std::vector<Eigen::VectorXd> distance;  // geodesic distance field from each tip
+  std::vector<PointShape> shape;      // its descriptor and bulk (the fine bulk tells an ear from a muzzle)
+  std::vector<double> persistence;    // of the tip as a maximum of the centricity, relative
+  std::vector<double> mean_distance;  // area-weighted mean geodesic distance from the tip / sqrt(area)
 };
 
 Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest_samples) {
   const Mesh& m = *g.mesh;
-  // Farthest-point samples, starting from the main component's first vertex.
-  int start = 0;
-  while (start < m.num_vertices() && m.vertex_component()[start] != g.component) ++start;
+  // Farthest-point samples. The first is the point farthest from the main component's vertex nearest its
+  // area-weighted centroid: a point of the surface, not of its numbering, so that relabelling the vertices
+  // changes nothing.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (m.vertex_component()[v] == g.component)
+      centroid += g.ops.vertex_area[v] * m.V().row(v).transpose(), weight += g.ops.vertex_area[v];
+  if (weight > 0.0) centroid /= weight;
+  int start = -1;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (m.vertex_component()[v] == g.component &&
+        (start < 0 || (m.V().row(v).transpose() - centroid).squaredNorm() <
+                          (m.V().row(start).transpose() - centroid).squaredNorm()))
+      start = v;
+  if (start < 0) start = 0;
   std::vector<int> samples;
   Eigen::VectorXd nearest = g.geodesic->distance({start});
   Eigen::VectorXd centricity = Eigen::VectorXd::Zero(m.num_vertices());
@@ -122,7 +145,7 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest
     samples.push_back(far);
     const Eigen::VectorXd d = g.geodesic->distance({far});
     centricity += d;
-    nearest = nearest.cwiseMin(d);
+    nearest = s == 0 ? d : Eigen::VectorXd(nearest.cwiseMin(d));  // the start only picks the first sample
   }
   Tips t;
   for (const auto& mx : persistent_maxima(m, centricity, g.component, o.tip_persistence)) {
@@ -138,6 +161,30 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest
   return t;
 }
 
+// The tips that are no nearer than `radius` (geodesic) to a more persistent one: one protrusion, one tip. Two
+// tips of one protrusion (a horse's upper and lower lip) look alike and would be taken for mirror twins.
+Tips cluster_tips(Tips t, double radius) {
+  const int n = static_cast<int>(t.vertex.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return t.persistence[a] > t.persistence[b]; });
+  std::vector<bool> keep(n, true);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < a && keep[order[a]]; ++b)
+      if (keep[order[b]] && t.distance[order[b]][t.vertex[order[a]]] < radius) keep[order[a]] = false;
+  Tips out;
+  for (int i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    out.vertex.push_back(t.vertex[i]);
+    out.distance.push_back(std::move(t.distance[i]));
+    out.shape.push_back(std::move(t.shape[i]));
+    out.persistence.push_back(t.persistence[i]);
+    out.mean_distance.push_back(t.mean_distance[i]);
+  }
+  return out;
+}
+
 // Reference tips matched one-to-one to pose tips (the smaller set fully matched) by the geodesic distances
 // between tips, an isometry invariant that a per-tip descriptor lacks: a horse's nose and hind hooves have
 // near-identical distance distributions to the rest of the body (the quantile descriptor alone sends the nose
@@ -150,15 +197,17 @@ Tips compute_tips(const PoseGeometry& g, const MapSourceOptions& o, int farthest
 // both. Hand-written: a small quadratic assignment, which no available library solves.
 constexpr int kMaxTips = 9;
 
-// A shape cost this much lower than the current vertex's moves the source (see the refinement below); in the tip
-// snap, a tip wins unless its cost is this much higher (its reciprocal).
+// A shape cost this much lower than the current vertex's moves the source (see the refinement below); in the
+// tip snap, a tip wins unless its cost is this much higher (its reciprocal).
 constexpr double kClearlyBetter = 0.8;
 
-std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, const Tips& pt, double pose_area) {
+std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, const Tips& pt,
+                                            double pose_area) {
   const bool ref_rows = rt.vertex.size() <= pt.vertex.size();
   const Tips& A = ref_rows ? rt : pt;  // the smaller set, matched fully
   const Tips& B = ref_rows ? pt : rt;
-  const double sa = std::sqrt(ref_rows ? ref_area : pose_area), sb = std::sqrt(ref_rows ? pose_area : ref_area);
+  const double sa = std::sqrt(ref_rows ? ref_area : pose_area),
+               sb = std::sqrt(ref_rows ? pose_area : ref_area);
   const int na = std::min<int>(static_cast<int>(A.vertex.size()), kMaxTips);
   const int nb = std::min<int>(static_cast<int>(B.vertex.size()), kMaxTips);
   Eigen::MatrixXd da(na, na), db(nb, nb), unary(na, nb);
@@ -167,8 +216,7 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
   for (int j = 0; j < nb; ++j)
     for (int k = 0; k < nb; ++k) db(j, k) = B.distance[j][B.vertex[k]] / sb;
   for (int i = 0; i < na; ++i)
-    for (int j = 0; j < nb; ++j)
-      unary(i, j) = shape_cost(B.shape[j], A.shape[i]);
+    for (int j = 0; j < nb; ++j) unary(i, j) = shape_cost(B.shape[j], A.shape[i]);
   // Relative difference, truncated: bending a thick limb changes tip-to-tip geodesics in proportion to their
   // length (a horse lowering its head shortens its nose-to-front-hoof ones), which a relative cost tolerates;
   // the truncation keeps one badly distorted pair from outweighing the rest.
@@ -201,7 +249,8 @@ std::vector<std::pair<int, int>> match_tips(const Tips& rt, double ref_area, con
   return pairs;
 }
 
-// The local refinement of a mapped source by shape, in place (SourceMapper::map's last step before the tip snap).
+// The local refinement of a mapped source by shape, in place (SourceMapper::map's last step before the tip
+// snap).
 void refine_by_shape(const PoseGeometry& pose, const PointShape& source_shape, const MapSourceOptions& o,
                      int& vertex, PointShape& shape, Eigen::VectorXd& dist, double& cost) {
   const Mesh& pm = *pose.mesh;
@@ -234,12 +283,15 @@ bool MapSourceOptions::is_valid(std::string* why) const {
   if (!(pair_bulk_tolerance >= 0.0)) return fail("pair_bulk_tolerance must be >= 0");
   if (retry_samples < 1 || retry_samples > 64) return fail("retry_samples must be in [1, 64]");
   if (!(midline_tolerance > 0.0)) return fail("midline_tolerance must be > 0");
+  if (!(tip_cluster_radius >= 0.0 && std::isfinite(tip_cluster_radius)))
+    return fail("tip_cluster_radius must be finite and >= 0");
   if (!(end_radius >= 0.0 && std::isfinite(end_radius))) return fail("end_radius must be finite and >= 0");
   for (double f : bulk_radii)
     if (!(f > 0.0 && std::isfinite(f))) return fail("bulk_radii must be finite and > 0");
   if (refine_samples < 0 || refine_samples > 1000) return fail("refine_samples must be in [0, 1000]");
   if (!(refine_radius > 0.0)) return fail("refine_radius must be > 0");
-  if (candidate_samples < 0 || candidate_samples > 1000) return fail("candidate_samples must be in [0, 1000]");
+  if (candidate_samples < 0 || candidate_samples > 1000)
+    return fail("candidate_samples must be in [0, 1000]");
   if (!(candidate_fit_ratio >= 1.0)) return fail("candidate_fit_ratio must be >= 1");
   return true;
 }
@@ -273,13 +325,14 @@ SourceMapper::SourceMapper(const PoseGeometry& ref, int source, const MapSourceO
   ref_ = r;
 }
 
-// The reference's side is computed on first use (a set whose poses all share the reference's connectivity never
-// needs it) and once for all poses; map() may be called from several threads.
+// The reference's side is computed on first use (a set whose poses all share the reference's connectivity
+// never needs it) and once for all poses; map() may be called from several threads.
 const SourceMapper::Reference& SourceMapper::reference() const {
   std::call_once(ref_->computed, [&] {
     Reference& r = *ref_;
     const PoseGeometry& ref = *r.geometry;
-    r.tips = compute_tips(ref, r.options, r.options.farthest_samples);
+    r.tips = cluster_tips(compute_tips(ref, r.options, r.options.farthest_samples),
+                          r.options.tip_cluster_radius * std::sqrt(ref.area));
     r.ds = ref.geodesic->distance({r.source});
     r.shape = point_shape(ref, r.ds, r.options);
   });
@@ -295,10 +348,12 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   const Tips& rt = computed.tips;
   const Eigen::VectorXd& ds = computed.ds;
   const PointShape& source_shape = computed.shape;
-  const Tips pt = compute_tips(pose, o, o.farthest_samples);
+  const Tips pt =
+      cluster_tips(compute_tips(pose, o, o.farthest_samples), o.tip_cluster_radius * std::sqrt(pose.area));
   if (pt.vertex.empty() || rt.vertex.empty()) throw InvalidInput("map_source: a pose has no protrusion tip");
 
-  const std::vector<std::pair<int, int>> pairs = match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
+  const std::vector<std::pair<int, int>> pairs =
+      match_tips(rt, ref.area, pt, pose.area);  // (ref tip, pose tip)
   const double scale = std::sqrt(ref.area), pscale = std::sqrt(pose.area);
   // Trilateration: the pose vertex x minimising sum over matched tips j of ((d_pose(x, t'_j) - d_ref(s, t_j))
   // / d_ref(s, t_j))^2 (distances over sqrt(area)). Tips near the source are left out of the anchors: which
@@ -329,7 +384,8 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   std::vector<int> hypothesis(drops.size(), -1);
   std::vector<double> best_fit(drops.size(), std::numeric_limits<double>::infinity());
   std::vector<double> r2(anchors.size());
-  std::vector<double> fit_all(pm.num_vertices(), std::numeric_limits<double>::infinity());  // of the first hypothesis
+  std::vector<double> fit_all(pm.num_vertices(),
+                              std::numeric_limits<double>::infinity());  // of the first hypothesis
   for (int x = 0; x < pm.num_vertices(); ++x) {
     if (pm.vertex_component()[x] != pose.component) continue;
     for (size_t a = 0; a < anchors.size(); ++a) {
@@ -389,7 +445,8 @@ SourceMatch SourceMapper::map(const PoseGeometry& pose) const {
   // little higher than the vertex found: hence every tip competes, with the quarter's margin (measured:
   // docs/tuning-log.md). Snapping a source that is not on a tip (the cat's nose) to any better-shaped pose
   // tip was tried: as many poses got worse as better.
-  double ref_tip_d = std::numeric_limits<double>::infinity();  // the source's distance to the nearest reference tip
+  double ref_tip_d =
+      std::numeric_limits<double>::infinity();  // the source's distance to the nearest reference tip
   for (int v : rt.vertex) ref_tip_d = std::min(ref_tip_d, ds[v]);
   if (ref_tip_d <= o.tip_snap * scale) {
     int tip = -1;
@@ -415,7 +472,8 @@ SourceMatch SourceMapper::refine(const PoseGeometry& pose, int vertex) const {
   return {vertex, relative_error(shape.descriptor, source_shape.descriptor), SourceMethod::descriptor};
 }
 
-SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose, const MapSourceOptions& o) {
+SourceMatch map_source(const PoseGeometry& ref, int source, const PoseGeometry& pose,
+                       const MapSourceOptions& o) {
   return SourceMapper(ref, source, o).map(pose);
 }
 
@@ -434,7 +492,7 @@ struct AxisEnds {
 // choose_source's candidates among the tips of a centricity of `samples` farthest-point samples.
 AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples) {
   AxisEnds r;
-  r.tips = compute_tips(g, o, samples);
+  r.tips = cluster_tips(compute_tips(g, o, samples), o.tip_cluster_radius * std::sqrt(g.area));
   const Tips& t = r.tips;
   const int n = static_cast<int>(t.vertex.size());
   // Mirror twins have near-equal distance descriptors and near-equal bulk; a cow's nose and chin have
@@ -452,7 +510,9 @@ AxisEnds axis_ends(const PoseGeometry& g, const MapSourceOptions& o, int samples
       if (e < best) best = e, nearest[i] = j;
     }
   }
-  auto mutual_twins = [&](int i) { return nearest[i] >= 0 && nearest[nearest[i]] == i && twins(i, nearest[i]); };
+  auto mutual_twins = [&](int i) {
+    return nearest[i] >= 0 && nearest[nearest[i]] == i && twins(i, nearest[i]);
+  };
   std::vector<int> unpaired;
   for (int i = 0; i < n; ++i) {
     bool paired = false;

@@ -82,8 +82,10 @@ TEST(SublevelAreas, GeodesicCapsOfASphereAgreeAcrossMeshings) {
       std::printf("%s sphere, radius %.2f: clipped %.4f, whole vertex areas %.4f of the cap\n", s ? "fine" : "coarse",
                   radii[i], exact_areas[s][i] / cap, whole_areas[s][i] / cap);
       EXPECT_NEAR(exact_areas[s][i] / cap, 1.0, 0.01) << "radius " << radii[i];
-      if (i > 0) EXPECT_LT(exact_areas[s][i] / cap, 1.0);  // below the cap and nearer it at every larger radius
-      if (i > 0) EXPECT_GT(exact_areas[s][i] / cap, exact_areas[s][i - 1] / cap);
+      if (i > 0) {  // below the cap and nearer it at every larger radius
+        EXPECT_LT(exact_areas[s][i] / cap, 1.0);
+        EXPECT_GT(exact_areas[s][i] / cap, exact_areas[s][i - 1] / cap);
+      }
       exact_error += std::abs(exact_areas[s][i] / cap - 1.0);
       whole_error += std::abs(whole_areas[s][i] / cap - 1.0);
     }

@@ -52,7 +52,7 @@ ExtractOptions every_field_changed() {
   o.source.pose_sources = {-1, 4};
   auto& m = o.source.map;
   m.farthest_samples = 7, m.tip_persistence = 0.05, m.quantiles = 20, m.tip_snap = 0.02,
-  m.pair_tolerance = 0.07;
+  m.pair_tolerance = 0.07, m.tip_cluster_radius = 0.07;
   m.head_radius = 0.12, m.pair_bulk_tolerance = 0.3, m.retry_samples = 9, m.midline_tolerance = 0.11;
   m.end_radius = 2.5, m.bulk_radii = {0.25, 1.0}, m.refine_samples = 8, m.refine_radius = 0.04;
   m.candidate_samples = 5, m.candidate_fit_ratio = 3.5;

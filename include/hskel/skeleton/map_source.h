@@ -34,6 +34,8 @@ struct MapSourceOptions {
   double tip_persistence = 0.04;  // relative persistence of a tip of the centricity [hskel]; 0: every maximum
   int quantiles = 24;             // descriptor length [hskel]
   double tip_snap = 0.03;         // a source this close to a tip (/ sqrt(area)) is mapped as that tip [hskel]
+  // choose_source: tips nearer than this (geodesic / sqrt(area)) to a more persistent one are one tip [hskel]; 0: off
+  double tip_cluster_radius = 0.1;
   double pair_tolerance = 0.06;   // choose_source: relative descriptor difference of mirror tips [hskel]
   double head_radius = 0.15;      // bulk and snap neighbourhood radius / sqrt(area) [hskel]
   // choose_source: |log| of the bulk ratio (at head_radius) of mirror tips [hskel].
