@@ -21,6 +21,7 @@ find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(embree 3 REQUIRED)          # ray casting for bone-heat visibility (Apache-2.0)
 
 # Warnings for our own targets only.
 add_library(hskel_warnings INTERFACE)
@@ -35,7 +36,7 @@ target_link_libraries(hskel
   PUBLIC Eigen3::Eigen
   # TinyGLTF before Assimp: Assimp (through draco) carries its own, incompatible tinygltf symbols.
   PRIVATE hskel_warnings nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp
-          nanoflann::nanoflann Ceres::ceres)
+          nanoflann::nanoflann Ceres::ceres embree)
 if(TARGET SuiteSparse::CHOLMOD)
   target_link_libraries(hskel PRIVATE SuiteSparse::CHOLMOD)
   target_compile_definitions(hskel PRIVATE HSKEL_HAVE_CHOLMOD=1)

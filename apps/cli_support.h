@@ -40,6 +40,8 @@ Command add_synth_command(CLI::App& app, Context& ctx);
 Command add_example_command(CLI::App& app, Context& ctx);
 Command add_pose_gltf_command(CLI::App& app, Context& ctx);
 Command add_benchmark_command(CLI::App& app, Context& ctx);
+Command add_rig_command(CLI::App& app, Context& ctx);
+Command add_segment_command(CLI::App& app, Context& ctx);
 #ifdef HSKEL_HAVE_CGAL
 Command add_remesh_command(CLI::App& app, Context& ctx);
 Command add_mcf_skeleton_command(CLI::App& app, Context& ctx);

@@ -12,5 +12,5 @@ $SUDO apt-get install -y --no-install-recommends \
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev \
   libtinygltf-dev libstb-dev libassimp-dev \
   libgtest-dev libgmock-dev googletest libbenchmark-dev \
-  libnanoflann-dev \
+  libnanoflann-dev libembree-dev \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev

@@ -137,6 +137,7 @@ void expect_same_solver(const CholeskySolverOptions& a, const CholeskySolverOpti
 void expect_same_options(const ExtractOptions& a, const ExtractOptions& b) {
   EXPECT_EQ(a.reference, b.reference);
   EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.keep_geometry, b.keep_geometry);
   EXPECT_EQ(a.source.pose_sources, b.source.pose_sources);
   const auto &m = a.source.map, &n = b.source.map;
   EXPECT_EQ(m.farthest_samples, n.farthest_samples);

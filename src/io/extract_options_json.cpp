@@ -25,6 +25,7 @@ template <class O, class F>
 void for_each_field(O& o, F&& field) {
   field("reference", o.reference);
   field("threads", o.threads);
+  field("keep_geometry", o.keep_geometry);
 
   field("source/pose_sources", o.source.pose_sources);
   auto& m = o.source.map;

@@ -76,7 +76,7 @@ class Output {
 };
 
 void write_ply(const std::string& path, const Eigen::MatrixX3d& V, const Eigen::MatrixX3i* F,
-               const Fields& fields, bool binary) {
+               const Fields& fields, bool binary, const VertexColors& colors) {
   Output out;
   out.text("ply\nformat ");
   out.text(binary ? "binary_little_endian 1.0\n" : "ascii 1.0\n");
@@ -88,6 +88,7 @@ void write_ply(const std::string& path, const Eigen::MatrixX3d& V, const Eigen::
     out.text(field.first.c_str());
     out.text("\n");
   }
+  if (colors.rows() > 0) out.text("property uchar red\nproperty uchar green\nproperty uchar blue\n");
   if (F) {
     out.text("element face ");
     out.integer(F->rows());
@@ -111,6 +112,14 @@ void write_ply(const std::string& path, const Eigen::MatrixX3d& V, const Eigen::
       } else {
         out.text(" ");
         out.number((*c)[v]);
+      }
+    }
+    for (Eigen::Index k = 0; k < colors.cols() && colors.rows() > 0; ++k) {
+      if (binary) {
+        out.u8(colors(v, k));
+      } else {
+        out.text(" ");
+        out.integer(colors(v, k));
       }
     }
     if (!binary) out.text("\n");
@@ -165,10 +174,13 @@ void write_mesh(const std::string& path, const Mesh& mesh, const Fields& vertex_
   if (ext != ".obj" && ext != ".ply")
     throw IoError(path + ": unsupported extension '" + ext + "' for writing (supported: .obj .ply)");
   check_fields(vertex_fields, mesh.num_vertices(), "vertices");
+  if (options.vertex_colors.rows() != 0 && options.vertex_colors.rows() != mesh.num_vertices())
+    throw InvalidInput("vertex_colors has " + std::to_string(options.vertex_colors.rows()) + " rows but there are " +
+                       std::to_string(mesh.num_vertices()) + " vertices");
   if (ext == ".obj") {
     write_obj(path, mesh);
   } else {
-    write_ply(path, mesh.V(), &mesh.F(), vertex_fields, options.ply_binary);
+    write_ply(path, mesh.V(), &mesh.F(), vertex_fields, options.ply_binary, options.vertex_colors);
   }
 }
 
@@ -177,7 +189,9 @@ void write_points_ply(const std::string& path, const Eigen::MatrixX3d& points, c
   if (lower_extension(path) != ".ply")
     throw IoError(path + ": write_points_ply writes PLY files; the extension must be .ply");
   check_fields(point_fields, points.rows(), "points");
-  write_ply(path, points, nullptr, point_fields, options.ply_binary);
+  if (options.vertex_colors.rows() != 0 && options.vertex_colors.rows() != points.rows())
+    throw InvalidInput("vertex_colors needs one row per point");
+  write_ply(path, points, nullptr, point_fields, options.ply_binary, options.vertex_colors);
 }
 
 }  // namespace hskel

@@ -82,7 +82,7 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
 
   // Operators and factorisations, once per pose.
   auto t0 = Clock::now();
-  const PipelinePoses p = pipeline_poses(poses, options);
+  PipelinePoses p = pipeline_poses(poses, options);
   reporter.progress("operators", 1.0);
   res.timings.harmonic += seconds_since(t0);
 
@@ -136,6 +136,8 @@ ExtractResult extract_skeleton(const std::vector<const Mesh*>& poses, int source
   res.fit = std::move(refined.fit);
   res.reeb = std::move(trees.graph);
   res.f = std::move(fields.f);
+  res.reference = p.R;
+  if (options.keep_geometry) res.geometry = std::make_shared<const std::vector<PoseGeometry>>(std::move(p.geo));
   res.timings.total = seconds_since(t_total);
   reporter.info(std::to_string(res.joints.size()) + " joints, " + std::to_string(res.branches.size()) +
                 " branches, bone-length spread " + std::to_string(res.bone_length_spread));

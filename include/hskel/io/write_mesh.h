@@ -11,9 +11,14 @@
 
 namespace hskel {
 
+// Per-vertex colours, 8 bits per channel.
+using VertexColors = Eigen::Matrix<unsigned char, Eigen::Dynamic, 3>;
+
 struct WriteMeshOptions {
   // PLY only: binary little-endian (compact, exact) or ascii (readable).
   bool ply_binary = true;
+  // PLY only: empty, or one colour per vertex (properties red, green, blue, after the fields).
+  VertexColors vertex_colors;
 };
 
 // Writes `mesh` to `path`, format by extension (.obj or .ply). Per-vertex scalar fields, each of

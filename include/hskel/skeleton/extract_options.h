@@ -27,6 +27,9 @@ struct ExtractOptions {
   // Threads for every stage that works per pose, and for the optimiser (0: all cores). The reporter is only
   // called from the calling thread.
   int threads = 0;
+  // The result keeps every pose's operators and geodesic solver (ExtractResult::geometry) for later stages, such as
+  // build_rig; false: they are freed with the extraction.
+  bool keep_geometry = false;
 
   // Stage 1: the source point on every pose [paper §3.2].
   struct Source {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "hskel/skeleton/extract_options.h"
 #include "hskel/skeleton/fit_joints.h"
 #include "hskel/skeleton/map_source.h"
+#include "hskel/skeleton/pose_geometry.h"
 
 namespace hskel {
 
@@ -85,6 +87,10 @@ struct ExtractResult {
   std::vector<Eigen::VectorXd> f;                   // per pose harmonic function
   FitJointsResult fit;
   ExtractTimings timings;
+  int reference = 0;                                // the reference pose
+  // With ExtractOptions::keep_geometry, every pose's operators and geodesic solver (they point to the input meshes,
+  // which must outlive them), for later stages such as build_rig; null otherwise.
+  std::shared_ptr<const std::vector<PoseGeometry>> geometry;
 };
 
 // poses: N >= 2 meshes of one character; source_vertex: on poses[options.reference], or -1 to choose one
