@@ -86,8 +86,6 @@ BenchmarkRun extract_run(const std::vector<Mesh>& poses, int source, const std::
   return run;
 }
 
-// Uniform in [-1, 1] from the generator's raw output (std::uniform_real_distribution is not specified
-// bit-for-bit across standard libraries; this is, so the seed fixes the triangulations everywhere).
 // FNV-1a of the name: fixed across platforms, unlike std::hash.
 unsigned name_hash(const std::string& name) {
   std::uint32_t h = 2166136261u;
@@ -95,9 +93,22 @@ unsigned name_hash(const std::string& name) {
   return h;
 }
 
+// Uniform in [-1, 1] from the generator's raw output (std::uniform_real_distribution is not specified
+// bit-for-bit across standard libraries; this is, so the seed fixes the triangulations everywhere).
 double unit_jitter(std::mt19937& rng) { return 2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0; }
 
 }  // namespace
+
+std::vector<double> benchmark_edge_factors(const std::string& set_name, size_t poses, unsigned seed,
+                                           double edge_jitter) {
+  if (!(edge_jitter >= 0.0 && edge_jitter < 1.0))
+    throw InvalidInput("benchmark_edge_factors: edge_jitter must be in [0, 1)");
+  std::mt19937 rng(seed * 1000003u + name_hash(set_name));
+  std::vector<double> factors;
+  factors.reserve(poses);
+  for (size_t k = 0; k < poses; ++k) factors.push_back(1.0 + edge_jitter * unit_jitter(rng));
+  return factors;
+}
 
 std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& datasets, const BenchmarkHooks& hooks,
                                         const BenchmarkOptions& options, const Reporter& reporter) {
@@ -136,9 +147,8 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
                                  : "failed: " + row.given.error));
 
     if (hooks.remesh) {
-      // One generator per set, seeded by the seed and the set's name, so that running a subset of the sets
-      // gives each the same triangulations as the full run.
-      std::mt19937 rng(options.seed * 1000003u + name_hash(d.name));
+      const std::vector<double> factors =
+          benchmark_edge_factors(d.name, d.poses.size(), options.seed, options.edge_jitter);
       const int target_faces = d.remesh_faces > 0 ? d.remesh_faces : ref.num_faces();
       std::vector<Mesh> poses;
       const auto t0 = Clock::now();
@@ -148,7 +158,7 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
           // Edge length of equilateral triangles tiling the area with target_faces, x 1.08: CGAL's isotropic
           // remeshing leaves edges shorter than its target (measured: 14-23% more faces than this estimate).
           const double base = 1.08 * std::sqrt(4.0 * m.area() / (std::sqrt(3.0) * target_faces));
-          poses.push_back(hooks.remesh(m, base * (1.0 + options.edge_jitter * unit_jitter(rng))));
+          poses.push_back(hooks.remesh(m, base * factors[k]));
         }
         row.remesh_seconds = seconds_since(t0);
       } catch (const Error& e) {

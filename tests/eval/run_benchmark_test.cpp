@@ -212,10 +212,12 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
   run_benchmark({d}, hooks, o);
   ASSERT_EQ(lengths.size(), 3u);
   EXPECT_NE(lengths, first);
+  const std::vector<double> factors = benchmark_edge_factors(d.name, d.poses.size(), o.seed, o.edge_jitter);
   for (size_t k = 0; k < lengths.size(); ++k) {
     const double base = 1.08 * std::sqrt(4.0 * d.poses[k].area() / (std::sqrt(3.0) * 5000));
     EXPECT_GE(lengths[k], base * (1.0 - o.edge_jitter) - 1e-12);
     EXPECT_LE(lengths[k], base * (1.0 + o.edge_jitter) + 1e-12);
+    EXPECT_DOUBLE_EQ(lengths[k], base * factors[k]) << "pose " << k;
   }
   ASSERT_EQ(a.size(), 1u);
   ASSERT_TRUE(a[0].peer.ran);
@@ -281,6 +283,39 @@ TEST(RunBenchmark, SeededEdgeLengthsAndScoredPeer) {
     EXPECT_EQ(std::filesystem::path(file).filename(), "synthetic_" + std::to_string(k) + ".obj");
     EXPECT_TRUE(std::filesystem::exists(file)) << file;
   }
+}
+
+TEST(RunBenchmark, EdgeFactorsFollowFromTheSeedAndTheSetsName) {
+  // Factors the regression cases were first pinned to, as printed (6 decimals) from the benchmark's runs.
+  struct Case {
+    std::string name;
+    unsigned seed;
+    double jitter;
+    std::vector<double> factors;
+  };
+  const std::vector<Case> cases{
+      {"cat", 10, 0.1, {0.932953, 1.083434, 0.984440, 1.060120, 1.091906, 0.973179, 0.939839, 1.015699, 1.007362,
+                        0.983045}},
+      {"cow", 9, 0.1, {1.005538, 0.908416, 1.079373}},
+      {"cow", 1, 0.1, {1.074770, 1.018391, 1.088591}},
+      {"fox-run", 2, 0.1, {1.086178, 0.914656, 0.943930, 1.086104, 0.986691, 0.929303, 1.016128, 0.914901}}};
+  for (const Case& c : cases) {
+    const std::vector<double> f = benchmark_edge_factors(c.name, c.factors.size(), c.seed, c.jitter);
+    ASSERT_EQ(f.size(), c.factors.size());
+    for (size_t k = 0; k < f.size(); ++k)
+      EXPECT_NEAR(f[k], c.factors[k], 5e-7) << c.name << " seed " << c.seed << " pose " << k;
+  }
+  // A prefix of a longer set's factors: pose k's factor does not depend on how many poses follow it.
+  const std::vector<double> ten = benchmark_edge_factors("cat", 10, 10, 0.1);
+  EXPECT_EQ(benchmark_edge_factors("cat", 3, 10, 0.1), std::vector<double>(ten.begin(), ten.begin() + 3));
+  EXPECT_NE(benchmark_edge_factors("lion", 3, 10, 0.1), std::vector<double>(ten.begin(), ten.begin() + 3));
+  // The jitter scales one draw per pose.
+  const std::vector<double> cow = benchmark_edge_factors("cow", 3, 1, 0.1);
+  const std::vector<double> cow5 = benchmark_edge_factors("cow", 3, 1, 0.5);
+  for (size_t k = 0; k < 3; ++k) EXPECT_NEAR(cow5[k] - 1.0, 5.0 * (cow[k] - 1.0), 1e-12) << "pose " << k;
+  EXPECT_EQ(benchmark_edge_factors("cat", 4, 10, 0.0), std::vector<double>(4, 1.0));
+  EXPECT_THROW(benchmark_edge_factors("cat", 3, 1, 1.0), InvalidInput);
+  EXPECT_THROW(benchmark_edge_factors("cat", 3, 1, -0.1), InvalidInput);
 }
 
 TEST(RunBenchmark, FailuresAreReportedPerSetOrThrown) {

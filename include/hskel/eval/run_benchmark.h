@@ -116,6 +116,14 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
                                         const BenchmarkOptions& options = {},
                                         const Reporter& reporter = silent_reporter());
 
+// Each pose's edge-length factor in the benchmark's remeshing of the set `set_name` with `poses` poses: 1 +
+// edge_jitter x u, u in [-1, 1] drawn per pose in order from one generator seeded by the seed and the set's name
+// (so a subset of the sets gets the same triangulations as the full run). run_benchmark remeshes pose k to the
+// base edge length (see BenchmarkDataset::remesh_faces) times factor k. Throws InvalidInput when edge_jitter is
+// not in [0, 1).
+std::vector<double> benchmark_edge_factors(const std::string& set_name, size_t poses, unsigned seed,
+                                           double edge_jitter);
+
 // The rows as one markdown table followed by notes on the columns: per set, a row for each run that was
 // attempted (hskel on the remeshed poses, the paper's method on them, hskel on the poses as given, the peer).
 std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows);
