@@ -85,6 +85,20 @@ endif()
 if(HSKEL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  # The fixtures shared by the test executables: test_support (analytic meshes, ../shared/data). tests/ for the
+  # fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
+  # skeleton/fit_joints_costs.h).
+  add_library(hskel_test_support STATIC tests/test_support.cpp)
+  target_include_directories(hskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(hskel_test_support PUBLIC hskel hskel_eval GTest::gtest nlohmann_json::nlohmann_json
+                        Ceres::ceres PRIVATE hskel_warnings)
+  if(HSKEL_HAVE_CGAL)
+    target_link_libraries(hskel_test_support PUBLIC hskel_cgal)
+  endif()
+  target_compile_definitions(hskel_test_support PUBLIC
+    HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+  include(GoogleTest)
+
   file(GLOB HSKEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*/*.cpp)
   if(NOT HSKEL_HAVE_CGAL)
     list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/(remesh|peer)/.*")
@@ -92,23 +106,13 @@ if(HSKEL_BUILD_TESTS)
   if(NOT HSKEL_BUILD_APPS)
     list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/cli/.*")
   endif()
-  add_executable(hskel_tests ${HSKEL_TEST_SOURCES} tests/test_support.cpp)
-  # tests/ for the fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
-  # skeleton/fit_joints_costs.h).
-  target_include_directories(hskel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(hskel_tests PRIVATE hskel hskel_eval GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json Ceres::ceres
-                        hskel_warnings)
-  if(HSKEL_HAVE_CGAL)
-    target_link_libraries(hskel_tests PRIVATE hskel_cgal)
-  endif()
-  target_compile_definitions(hskel_tests PRIVATE
-    HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+  add_executable(hskel_tests ${HSKEL_TEST_SOURCES})
+  target_link_libraries(hskel_tests PRIVATE hskel_test_support GTest::gtest_main hskel_warnings)
   if(HSKEL_BUILD_APPS)
     # tests/cli runs the built command-line tool.
     add_dependencies(hskel_tests hskel_cli)
     target_compile_definitions(hskel_tests PRIVATE HSKEL_CLI_PATH="$<TARGET_FILE:hskel_cli>")
   endif()
-  include(GoogleTest)
   gtest_discover_tests(hskel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
