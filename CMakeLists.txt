@@ -85,10 +85,10 @@ endif()
 if(HSKEL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  # The fixtures shared by the test executables: test_support (analytic meshes, ../shared/data). tests/ for the
-  # fixtures; src/ for the internal headers some tests check directly (e.g. the Jacobians of
-  # skeleton/fit_joints_costs.h).
-  add_library(hskel_test_support STATIC tests/test_support.cpp)
+  # The fixtures shared by the test executables: test_support (analytic meshes, ../shared/data) and two_runs (the
+  # runs on poses as given and remeshed). tests/ for the fixtures; src/ for the internal headers some tests check
+  # directly (e.g. the Jacobians of skeleton/fit_joints_costs.h).
+  add_library(hskel_test_support STATIC tests/test_support.cpp tests/skeleton/two_runs.cpp)
   target_include_directories(hskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(hskel_test_support PUBLIC hskel hskel_eval GTest::gtest nlohmann_json::nlohmann_json
                         Ceres::ceres PRIVATE hskel_warnings)
@@ -99,7 +99,9 @@ if(HSKEL_BUILD_TESTS)
     HSKEL_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
   include(GoogleTest)
 
+  # The unit and end-to-end tests: every tests/<module>/*.cpp but the regression table and the fixtures.
   file(GLOB HSKEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*/*.cpp)
+  list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/(regression/.*|skeleton/two_runs[.]cpp)$")
   if(NOT HSKEL_HAVE_CGAL)
     list(FILTER HSKEL_TEST_SOURCES EXCLUDE REGEX ".*/tests/(remesh|peer)/.*")
   endif()
@@ -114,6 +116,17 @@ if(HSKEL_BUILD_TESTS)
     target_compile_definitions(hskel_tests PRIVATE HSKEL_CLI_PATH="$<TARGET_FILE:hskel_cli>")
   endif()
   gtest_discover_tests(hskel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+  # The end-to-end regressions on the benchmark's remeshings (tests/regression), their own executable and ctest
+  # label: `ctest -L regression` runs them alone, a plain `ctest` runs them with the rest. They remesh: CGAL only.
+  if(HSKEL_HAVE_CGAL)
+    file(GLOB HSKEL_REGRESSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/regression/*.cpp)
+    add_executable(hskel_regression_tests ${HSKEL_REGRESSION_SOURCES})
+    target_link_libraries(hskel_regression_tests PRIVATE hskel_test_support GTest::gtest_main hskel_warnings)
+    gtest_discover_tests(hskel_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 900)
+    # Building hskel_tests builds these too, so that ctest finds every test it lists.
+    add_dependencies(hskel_tests hskel_regression_tests)
+  endif()
 endif()
 
 if(HSKEL_BUILD_BENCH)

@@ -10,8 +10,6 @@
 #include <filesystem>
 #include <limits>
 #include <map>
-#include <memory>
-#include <numeric>
 #include <string>
 
 #include "hskel/core/error.h"
@@ -21,6 +19,7 @@
 #include "hskel/skeleton/pose_geometry.h"
 #include "hskel/synth/synthetic_figure.h"
 #include "test_support.h"
+#include "two_runs.h"
 #ifdef HSKEL_HAVE_CGAL
 #include "hskel/eval/run_benchmark.h"
 #include "hskel/mesh/closest_point.h"
@@ -531,14 +530,6 @@ TEST(ExtractSkeleton, CowChestAndPelvisAreTwoJunctions) {
   EXPECT_GT((P.row(front_l) - P.row(hind_l)).norm(), 0.15 * d.poses[0].bbox_diagonal());
 }
 
-// Chamfer distance between two runs' joints, over each pose's bounding-box diagonal, mean over the poses.
-double mean_joints_apart(const ExtractResult& a, const ExtractResult& b, const std::vector<Mesh>& poses) {
-  double apart = 0.0;
-  for (size_t k = 0; k < poses.size(); ++k)
-    apart += chamfer_joint_to_joint(a.positions[k], b.positions[k]) / poses[k].bbox_diagonal();
-  return apart / static_cast<double>(poses.size());
-}
-
 TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
   // The lion's poses share one triangulation, so their source and extremities are taken by index. The same
   // poses with their vertices renumbered (the same surfaces and triangles) take the general path, which matches
@@ -575,91 +566,10 @@ TEST(ExtractSkeleton, SharedConnectivityFastPathGivesTheGeneralPathsAnswer) {
   const ExtractResult a = extract_skeleton(shared, source), b = extract_skeleton(general, source, given_sources);
   EXPECT_EQ(a.poses[1].source_method, SourceMethod::identical_connectivity);
   ASSERT_EQ(a.joints.size(), b.joints.size());
-  EXPECT_LT(mean_joints_apart(a, b, d.poses), 0.004);
+  EXPECT_LT(test::mean_joints_apart(a, b, d.poses), 0.004);
 }
 
 #ifdef HSKEL_HAVE_CGAL
-// Every pose remeshed on its own, about as finely as given, edge lengths 0.9-1.1 times the base by pose.
-std::vector<Mesh> remesh_each(const std::vector<Mesh>& poses) {
-  std::vector<Mesh> out;
-  for (size_t k = 0; k < poses.size(); ++k) {
-    IsotropicRemeshOptions o;
-    o.target_edge_length = 1.08 * std::sqrt(4.0 * poses[k].area() / (std::sqrt(3.0) * poses[k].num_faces())) *
-                           (1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
-    out.push_back(isotropic_remesh(poses[k], o));
-  }
-  return out;
-}
-
-// A shared set as given and with its poses remeshed, with the source on both: by remesh_each, or by the
-// benchmark's rule with one edge-length factor per pose (test::remesh_like_the_benchmark; a seed's factors).
-struct GivenAndRemeshed {
-  BenchmarkDataset d;
-  std::vector<Mesh> remeshed;
-  std::vector<const Mesh*> given, poses;
-  int given_source = -1, remeshed_source = -1;
-};
-
-GivenAndRemeshed given_and_remeshed(const std::string& data, const std::string& name,
-                                    const std::vector<double>& benchmark_factor = {}) {
-  GivenAndRemeshed r;
-  r.d = load_shared_datasets(data, {name})[0];
-  if (benchmark_factor.empty()) {
-    r.remeshed = remesh_each(r.d.poses);
-  } else {
-    std::vector<size_t> all(r.d.poses.size());
-    std::iota(all.begin(), all.end(), size_t{0});
-    r.remeshed = test::remesh_like_the_benchmark(r.d, all, benchmark_factor);
-  }
-  for (const Mesh& m : r.d.poses) r.given.push_back(&m);
-  for (const Mesh& m : r.remeshed) r.poses.push_back(&m);
-  r.given_source = r.d.source_vertex >= 0 ? r.d.source_vertex : choose_source(pose_geometry(r.d.poses[0])).vertex;
-  r.remeshed_source =
-      ClosestPointQuery(r.remeshed[0]).nearest_vertex(r.d.poses[0].V().row(r.given_source).transpose());
-  return r;
-}
-
-// Both runs' skeletons and the mean distance between their joints (mean_joints_apart).
-struct BothRuns {
-  ExtractResult given, remeshed;
-  double apart = 0.0;
-};
-
-BothRuns extract_both(const GivenAndRemeshed& s, const ExtractOptions& o = {}) {
-  BothRuns r;
-  r.given = extract_skeleton(s.given, s.given_source, o);
-  r.remeshed = extract_skeleton(s.poses, s.remeshed_source, o);
-  r.apart = mean_joints_apart(r.given, r.remeshed, s.d.poses);
-  return r;
-}
-
-// extract_both, with its joint counts and their distance printed after `label`.
-BothRuns extract_both_reported(const GivenAndRemeshed& s, const ExtractOptions& o, const std::string& label) {
-  BothRuns r = extract_both(s, o);
-  std::printf("%s: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n", label.c_str(),
-              r.given.joints.size(), r.remeshed.joints.size(), r.apart);
-  return r;
-}
-
-// Each extremity of the remeshed poses lies on the reference's limb. The poses as given share one triangulation, so
-// the reference's extremity is one material point in all of them, and each remeshed pose's extremity must lie within
-// `tolerance` of the diagonal of it (else it is another limb's: left and right swapped, or a hoof taken for the tail).
-void expect_extremities_on_their_limbs(const BenchmarkDataset& d, const std::vector<size_t>& picked,
-                                       const std::vector<Mesh>& remeshed, const ExtractResult& r,
-                                       const std::string& label, double tolerance = 0.05) {
-  std::vector<std::unique_ptr<ClosestPointQuery>> given;
-  for (size_t k : picked) given.push_back(std::make_unique<ClosestPointQuery>(d.poses[k]));
-  for (size_t e = 0; e < r.constraints.size(); ++e) {
-    const int point = given[0]->nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
-    for (size_t i = 1; i < picked.size(); ++i) {
-      const Mesh& given_pose = d.poses[picked[i]];
-      const int found = given[i]->nearest_vertex(remeshed[i].V().row(r.poses[i].extremity_vertices[e]).transpose());
-      EXPECT_LT((given_pose.V().row(found) - given_pose.V().row(point)).norm(), tolerance * given_pose.bbox_diagonal())
-          << label << ": extremity " << e << " in pose " << picked[i] << " is another limb's";
-    }
-  }
-}
-
 TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   // Each horse pose remeshed on its own; the sides are known from the poses as given, which share one
   // triangulation. The hind hooves share their distance to the nose with the tail (one distance group of three,
@@ -683,73 +593,36 @@ TEST(ExtractSkeleton, HorseHoovesKeepTheirSideOnRemeshedPoses) {
   ExtractOptions o;
   o.refine.enabled = false;
   const ExtractResult r = extract_skeleton(poses, source, o);
-  expect_extremities_on_their_limbs(d, picked, remeshed, r, "horse-16");
+  test::expect_extremities_on_their_limbs(d, picked, remeshed, r, "horse-16");
 }
 
 TEST(ExtractSkeleton, HumanFeetKeepTheirSideOnRemeshedPoses) {
   // A human's feet, seen from its head, its hands and each other, have an unclear orientation. On remesh_each's
   // triangulations (edge lengths by pose index) the crane's poses 4 and 6 and the samba's poses 2 and 4 had their
   // feet swapped (orientation votes 0.003-0.27, some of the wrong sign). The feet's geodesic distances to the hands,
-  // settled first, tell a straight assignment from a crossed one. On the benchmark's seed-3 triangulations of the
-  // crane (edge lengths 0.901666, 0.998423 and 0.921671 times the base), with the source chosen automatically, the
-  // hands are no twins on the reference (an alike pair) and were tested after the feet, whose wrong sides they then
-  // followed: all four extremities of poses 1 and 6 were wrong. On the samba's poses 0 and 3 remeshed as the
-  // benchmark's seed 4 does with --edge-jitter 0.3 (1.128817 and 1.091731 times the base), pose 3's feet are all
-  // farther from the hands than the reference's, and the cross distances' sums of absolute differences tied (0.170
-  // both): the feet stayed swapped. Now each extremity is the reference's limb.
+  // settled first, tell a straight assignment from a crossed one. (The benchmark's remeshings where the hands
+  // followed the feet's wrong sides are rows of tests/regression.)
   HSKEL_REQUIRE_SHARED(dir, "vlasic-mesh-animation/crane");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
   struct Case {
     std::string name;
     std::vector<size_t> picked;
-    std::vector<double> factor;  // of the edge length, per picked pose
-    bool automatic_source;
   };
-  auto by_index = [](const std::vector<size_t>& picked) {
-    std::vector<double> f;
-    for (size_t k : picked) f.push_back(1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
-    return f;
-  };
-  const std::vector<Case> cases{{"crane", {0, 4, 6}, by_index({0, 4, 6}), false},
-                                {"samba", {0, 2, 4}, by_index({0, 2, 4}), false},
-                                {"crane", {0, 1, 6}, {0.901666, 0.998423, 0.921671}, true},
-                                {"samba", {0, 3}, {1.128817, 1.091731}, true}};
-  for (const Case& c : cases) {
+  for (const Case& c : {Case{"crane", {0, 4, 6}}, Case{"samba", {0, 2, 4}}}) {
     const BenchmarkDataset d = load_shared_datasets(data, {c.name})[0];
-    const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, c.picked, c.factor);
+    std::vector<double> factor;  // of the edge length, per picked pose
+    for (size_t k : c.picked) factor.push_back(1.0 + 0.05 * (static_cast<double>(k % 5) - 2.0));
+    const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, c.picked, factor);
     std::vector<const Mesh*> poses;
     for (const Mesh& m : remeshed) poses.push_back(&m);
-    int source = -1;
-    if (!c.automatic_source) {
-      const int given = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
-      source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(given).transpose());
-    }
+    const int given = d.source_vertex >= 0 ? d.source_vertex : choose_source(pose_geometry(d.poses[0])).vertex;
+    const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(given).transpose());
     ExtractOptions o;
     o.refine.enabled = false;
     const ExtractResult r = extract_skeleton(poses, source, o);
     ASSERT_EQ(r.constraints.size(), 4u) << c.name << ": feet and hands";
-    expect_extremities_on_their_limbs(d, c.picked, remeshed, r,
-                                      c.name + (c.automatic_source ? " (automatic source)" : ""));
+    test::expect_extremities_on_their_limbs(d, c.picked, remeshed, r, c.name);
   }
-}
-
-TEST(ExtractSkeleton, NearlyTiedExtremitiesAreAssignedByTheirDistancesToTheOthers) {
-  // The cow's reference and pose 2 remeshed as the benchmark's seed 1 does with --edge-jitter 0.5 (1.373850 and
-  // 1.442955 times the base edge length). Pose 2 raises its tail: its two hind hooves and its tail fit each of the
-  // three extremities within 0.06-0.14, and the assignment cycled them (one hoof's constraint on the tail, the
-  // tail's on the other hoof: 0.41-0.43 of the diagonal from their points). Their geodesic distances to the other
-  // extremities tell them apart. A raised hoof's extremity lies up to 0.055 of the diagonal from the reference's point
-  // on the same hoof, hence a tolerance of 0.1.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cow"})[0];
-  const std::vector<size_t> picked{0, 2};
-  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, {1.373850, 1.442955});
-  ExtractOptions o;
-  o.refine.enabled = false;
-  const ExtractResult r = extract_skeleton({&remeshed[0], &remeshed[1]}, -1, o);
-  ASSERT_EQ(r.constraints.size(), 10u) << "hooves, tail, horns, ears and udder";
-  expect_extremities_on_their_limbs(d, picked, remeshed, r, "cow", 0.1);
 }
 
 TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
@@ -762,11 +635,11 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   // 0.0079 with FitJointsOptions::lambda 10.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cat");
+  const test::GivenAndRemeshed s = test::given_and_remeshed(data, "cat");
   auto run = [&](double taper) {
     ExtractOptions o;
     o.score.end_margin_taper = taper;
-    const BothRuns r = extract_both(s, o);
+    const test::BothRuns r = test::extract_both(s, o);
     std::printf("cat, end margin taper %.2f: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", taper,
                 r.given.joints.size(), r.remeshed.joints.size(), r.apart);
     return std::make_pair(r.given.joints.size() == r.remeshed.joints.size(), r.apart);
@@ -774,119 +647,6 @@ TEST(ExtractSkeleton, CatSpineJointsAgreeOnRemeshedPoses) {
   const auto [same_count, apart] = run(ExtractOptions{}.score.end_margin_taper);
   EXPECT_TRUE(same_count);
   EXPECT_LT(apart, 0.0125);
-}
-
-TEST(ExtractSkeleton, CatTailKeepsItsJointsOnTheBenchmarksSeed10Remeshing) {
-  // The benchmark's seed-10 triangulations of the cat's 10 poses (edge lengths by pose below, times the base). The
-  // tail's score has two peaks, 0.50 and 0.76, 0.12 of sqrt(area) apart, on both triangulations; the smaller one is
-  // a joint as given, but remeshed the higher one's rising flank tops it within the suppression window (0.08), so
-  // the remeshed tail had 3 joints against 4 (23 and 22 joints, 0.0115 of the diagonal apart on the benchmark). In
-  // the pose that curls the tail, its centres lie 1.4 radii from the bone that skips the joint: the joint is added
-  // there (ExtractOptions::bone_exit_radii): 23 and 23, 0.0080 apart (0.0086 with FitJointsOptions::lambda 1).
-  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/cat-poses");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cat",
-                                                {0.932953, 1.083434, 0.984440, 1.060120, 1.091906, 0.973179,
-                                                 0.939839, 1.015699, 1.007362, 0.983045});
-  auto run = [&](double exit_radii) {
-    ExtractOptions o;
-    o.placement.bone_exit_radii = exit_radii;
-    return extract_both_reported(s, o, "cat (benchmark seed 10), bone_exit_radii " + std::to_string(exit_radii));
-  };
-  const BothRuns with = run(ExtractOptions{}.placement.bone_exit_radii);
-  EXPECT_EQ(with.given.joints.size(), with.remeshed.joints.size());
-  EXPECT_LT(with.apart, 0.0100);
-  const BothRuns without = run(0.0);
-  EXPECT_EQ(without.given.joints.size(), without.remeshed.joints.size() + 1) << "the test no longer shows the case";
-}
-
-TEST(ExtractSkeleton, CowHornsLoseTheirNoiseJointsOnTheBenchmarksSeed9Remeshing) {
-  // The benchmark's seed-9 triangulations of the cow's 3 poses. Remeshed, a horn is about 1.5 edges in radius and
-  // the score reads its triangulation noise: each horn got 3 joints against 1 as given (29 and 34 joints, 0.0110 of
-  // the diagonal apart on the benchmark). The horn moves rigidly with the head: the bend between the principal
-  // axes of its centres on either side of its middle joint varies by 3.6 degrees over the poses, and that joint
-  // goes (ExtractOptions::rigid_bend_degrees). Here (the source mapped by position): 29 and 32 joints, 0.0083 apart;
-  // without it 29 and 34, 0.0108. The benchmark: 0.0085.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.005538, 0.908416, 1.079373});
-  auto run = [&](double rigid_bend) {
-    ExtractOptions o;
-    o.placement.rigid_bend_degrees = rigid_bend;
-    return extract_both_reported(s, o, "cow (benchmark seed 9), rigid_bend_degrees " + std::to_string(rigid_bend));
-  };
-  const BothRuns with = run(ExtractOptions{}.placement.rigid_bend_degrees);
-  const BothRuns without = run(0.0);
-  EXPECT_EQ(with.given.joints.size(), without.given.joints.size()) << "no joint of the poses as given goes";
-  EXPECT_EQ(with.remeshed.joints.size() + 2, without.remeshed.joints.size()) << "one joint per horn goes";
-  EXPECT_LT(with.apart, 0.0095);
-  EXPECT_GT(without.apart, 0.0100) << "the test no longer shows the case";
-}
-
-// The first joint below the root (a neck's), averaged over the poses: the distance between the two runs' over each
-// pose's diagonal.
-double neck_joints_apart(const BothRuns& r, const std::vector<Mesh>& poses) {
-  auto neck = [](const ExtractResult& x) {
-    for (size_t j = 0; j < x.joints.size(); ++j)
-      if (x.joints[j].kind == JointKind::joint && x.joints[j].parent >= 0 && x.joints[x.joints[j].parent].kind == JointKind::root)
-        return static_cast<int>(j);
-    return -1;
-  };
-  const int a = neck(r.given), b = neck(r.remeshed);
-  if (a < 0 || b < 0) return std::numeric_limits<double>::infinity();
-  double apart = 0.0;
-  for (size_t k = 0; k < poses.size(); ++k)
-    apart += (r.given.positions[k].row(a) - r.remeshed.positions[k].row(b)).norm() / poses[k].bbox_diagonal();
-  return apart / static_cast<double>(poses.size());
-}
-
-TEST(ExtractSkeleton, FoxNeckJointAtItsPlateausCentreOnTheBenchmarksSeed2Remeshing) {
-  // The benchmark's seed-2 triangulations of the Fox's 8 running poses. Along its head-to-neck branch the score is a
-  // broad bump (within 20% of its peak over a tenth of f's range) whose highest point moves with the triangulation:
-  // the neck joints were 0.037 of the diagonal apart (all joints 0.0091). At the bump's centre
-  // (ExtractOptions::plateau_fraction) they are 0.019 apart (all joints 0.0083), the same as on the benchmark.
-  HSKEL_REQUIRE_SHARED(dir, "gltf-rigged/Fox.glb");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(
-      data, "fox-run", {1.086178, 0.914656, 0.943930, 1.086104, 0.986691, 0.929303, 1.016128, 0.914901});
-  auto run = [&](double fraction) {
-    ExtractOptions o;
-    o.placement.plateau_fraction = fraction;
-    const BothRuns r =
-        extract_both_reported(s, o, "Fox (benchmark seed 2), plateau_fraction " + std::to_string(fraction));
-    std::printf("  the neck joints %.4f of the diagonal apart\n", neck_joints_apart(r, s.d.poses));
-    return r;
-  };
-  const BothRuns with = run(ExtractOptions{}.placement.plateau_fraction);
-  const BothRuns without = run(0.0);
-  EXPECT_LT(neck_joints_apart(with, s.d.poses), 0.02);
-  EXPECT_GT(neck_joints_apart(without, s.d.poses), 0.03) << "the test no longer shows the case";
-  EXPECT_LT(with.apart, without.apart);
-}
-
-TEST(ExtractSkeleton, CowHeadIsOneJunctionWhicheverOrderItsPartsSplitOffOnTheBenchmarksSeed1Remeshing) {
-  // The benchmark's seed-1 triangulations of the cow's 3 poses. Its body and its two horn-and-ear pairs leave the
-  // head at nearly one value of f. As given, both pairs split off at the head's junction, 25.0 and 26.2 from it on a
-  // head of radius 39.2, and both inner branches are collapsed into it. Remeshed, one pair splits off first, the
-  // body and the other pair 8.6 further on; that short branch is collapsed, and the other pair's branch below it
-  // (23.7 long) was measured from there alone and kept, a junction 0.02 of the diagonal from any joint as given.
-  // Measured through the collapsed branch from the head's junction (32.4 against the radius 32.8 there) it is
-  // collapsed too: the same junctions on both runs.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cow", {1.074770, 1.018391, 1.088591});
-  const BothRuns r = extract_both_reported(s, {}, "cow (benchmark seed 1)");
-  auto count = [](const ExtractResult& x, JointKind kind) {
-    return std::count_if(x.joints.begin(), x.joints.end(), [&](const ExtractedJoint& j) { return j.kind == kind; });
-  };
-  auto inner_branches = [](const ExtractResult& x) {
-    return std::count_if(x.branches.begin(), x.branches.end(), [](const std::vector<int>& l) { return l.size() > 1; });
-  };
-  std::printf("  junctions %ld / %ld, inner branches %ld / %ld\n", static_cast<long>(count(r.given, JointKind::junction)),
-              static_cast<long>(count(r.remeshed, JointKind::junction)), static_cast<long>(inner_branches(r.given)),
-              static_cast<long>(inner_branches(r.remeshed)));
-  EXPECT_EQ(count(r.given, JointKind::junction), count(r.remeshed, JointKind::junction));
-  EXPECT_LT(r.apart, 0.0085);
 }
 
 TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) {
@@ -898,76 +658,12 @@ TEST(ExtractSkeleton, CheburashkaChestHasNoJointPastItsJunctionOnRemeshedPoses) 
   // (correct_source_side.h). The benchmark's seeds 1-3: 0.0082-0.0111.
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cheburashka");
-  const BothRuns r = extract_both(s);
+  const test::GivenAndRemeshed s = test::given_and_remeshed(data, "cheburashka");
+  const test::BothRuns r = test::extract_both(s);
   std::printf("cheburashka: %zu joints as given, %zu remeshed, %.4f of the diagonal apart\n", r.given.joints.size(),
               r.remeshed.joints.size(), r.apart);
   EXPECT_EQ(r.given.joints.size(), r.remeshed.joints.size());
   EXPECT_LT(r.apart, 0.018);
-}
-
-TEST(ExtractSkeleton, CheburashkaSourceAndHandsOnRemeshedPoses) {
-  // The benchmark's seed-3 triangulations of cheburashka's poses 0 and 2 (edge lengths 1.0576 and 0.9428 times
-  // the base). With the heat-method distances on the mesh's own (obtuse) triangles the source, on the round face,
-  // mapped to the back of pose 2's head, and the extremity assignment then put both hands' constraints on one
-  // hand, 0.1 apart: the harmonic function had no maximum at one of them and the run failed ("some extremities
-  // are not maxima"). Such a pair is now split up (MatchExtremities.TwoExtremitiesOnOneLimbAreSeparated), and
-  // through the intrinsic Delaunay triangulation the source maps onto the face.
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
-  const std::vector<size_t> picked{0, 2};
-  const std::vector<double> factor{1.057579, 0.942782};
-  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, factor);
-  const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1]};
-  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-  ExtractOptions o;
-  o.refine.enabled = false;
-  ExtractResult r;
-  ASSERT_NO_THROW(r = extract_skeleton(poses, source, o));
-  const ClosestPointQuery given0(d.poses[0]), given2(d.poses[2]);
-  const double diag = d.poses[2].bbox_diagonal();
-  // The source of pose 2 at the reference's material point (vertex indices name material points on the shared
-  // triangulation of the poses as given).
-  const int mapped = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].source_vertex).transpose());
-  const double source_error = (d.poses[2].V().row(mapped) - d.poses[2].V().row(d.source_vertex)).norm() / diag;
-  std::printf("cheburashka seed-3 pose 2: source %.4f of the diagonal from the reference's\n", source_error);
-  EXPECT_LT(source_error, 0.05);
-  // Every extremity of pose 2 on the reference's limb.
-  for (size_t e = 0; e < r.constraints.size(); ++e) {
-    const int point = given0.nearest_vertex(remeshed[0].V().row(r.poses[0].extremity_vertices[e]).transpose());
-    const int found = given2.nearest_vertex(remeshed[1].V().row(r.poses[1].extremity_vertices[e]).transpose());
-    EXPECT_LT((d.poses[2].V().row(found) - d.poses[2].V().row(point)).norm(), 0.05 * diag)
-        << "extremity " << e << " of pose 2 is on another limb";
-  }
-}
-
-TEST(ExtractSkeleton, SourceOnTheFaceNotTheBackOfTheHeadOnRemeshedPoses) {
-  // The benchmark's seed-3 triangulations of the cheburashka's poses 0, 4 and 7 (edge lengths 1.057579, 0.918297 and
-  // 0.967128 times the base). The face source of poses 4 and 7 mapped to the back of the round head, 0.24 and 0.25
-  // of the diagonal off: the descriptors and the trilateration are about the same there. From the back, every
-  // matched pair of extremities is seen with the other orientation, so the source moves to the face
-  // (correct_source_side.h), then is refined by shape: 0.0115 and 0.0071 of the diagonal from it (0.015 and 0.034
-  // before the refinement).
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
-  const std::vector<size_t> picked{0, 4, 7};
-  const std::vector<double> factor{1.057579, 0.918297, 0.967128};
-  const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, picked, factor);
-  const std::vector<const Mesh*> poses{&remeshed[0], &remeshed[1], &remeshed[2]};
-  const int source = ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-  ExtractOptions o;
-  o.refine.enabled = false;
-  const ExtractResult r = extract_skeleton(poses, source, o);
-  for (size_t i = 1; i < picked.size(); ++i) {
-    const Mesh& given = d.poses[picked[i]];
-    const Eigen::RowVector3d found = remeshed[i].V().row(r.poses[i].source_vertex);
-    const double error = (found - given.V().row(d.source_vertex)).norm() / given.bbox_diagonal();
-    std::printf("cheburashka seed-3 pose %zu: source %.4f of the diagonal from the face (%s)\n", picked[i], error,
-                to_string(r.poses[i].source_method));
-    EXPECT_LT(error, 0.05) << "pose " << picked[i];
-  }
 }
 
 TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
@@ -977,8 +673,8 @@ TEST(ExtractSkeleton, CowUdderIsAnExtremityOnEveryTriangulation) {
   // HarmonicFieldOptions::min_persistence is 0.0075 now, between the udder and the cheburashka's bumps (<= 0.0061).
   HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cow-all");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "cow");
-  const BothRuns r = extract_both(s);
+  const test::GivenAndRemeshed s = test::given_and_remeshed(data, "cow");
+  const test::BothRuns r = test::extract_both(s);
   std::printf("cow: %zu / %zu extremities, %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
               r.given.constraints.size(), r.remeshed.constraints.size(), r.given.joints.size(),
               r.remeshed.joints.size(), r.apart);
@@ -999,177 +695,15 @@ TEST(ExtractSkeleton, LionJointsAgreeOnRemeshedPosesWithoutOnePosesCurvature) {
   // FitJointsOptions::lambda 10. The test runs both rules.
   HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
   const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s = given_and_remeshed(data, "lion");
+  const test::GivenAndRemeshed s = test::given_and_remeshed(data, "lion");
   for (const auto change : {CurvatureChange::largest, CurvatureChange::mean}) {
     ExtractOptions o;
     o.score.curvature_change = change;
-    const BothRuns r = extract_both(s, o);
+    const test::BothRuns r = test::extract_both(s, o);
     std::printf("lion, D as the %s change: %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
                 change == CurvatureChange::mean ? "mean" : "largest", r.given.joints.size(),
                 r.remeshed.joints.size(), r.apart);
     EXPECT_LT(r.apart, 0.0125);
-  }
-}
-
-TEST(ExtractSkeleton, LionTailJointsPlacedTogetherAgreeOnTheBenchmarksRemeshing) {
-  // The lion's tail bends evenly, so its score has two peaks on a plateau, at other places on another
-  // triangulation. Placed together where the whole tail is best cut into straight stretches
-  // (ExtractOptions::joint_chain_reach), its joints agree. On the benchmark's seed-3 triangulations (edge lengths
-  // by pose below, times the base): 0.0116 of the diagonal apart with each joint placed on its own within
-  // joint_kink_reach, 0.0092 with them placed together, 0.0074 with branch-root joints on leaf branches only, 0.0066
-  // before the eighteenth session made D the mean curvature change over the poses, 0.0063 then, 0.0055 in the
-  // twentieth session (the same with and without its twin groups). With a joint where a bone leaves the limb
-  // (ExtractOptions::bone_exit_radii) 0.0069, 23 and 22 joints: as given, the tail's far stretch leaves by 1.40
-  // radii in a pose and gets a joint; remeshed it stays under the threshold. 0.0071 with FitJointsOptions::lambda 10.
-  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/lion-poses");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s =
-      given_and_remeshed(data, "lion", {1.094976, 0.967511, 1.010851, 0.978233, 1.083071, 0.991862});
-  const BothRuns r = extract_both(s);
-  std::printf("lion (benchmark seed 3): %zu / %zu joints as given / remeshed, %.4f of the diagonal apart\n",
-              r.given.joints.size(), r.remeshed.joints.size(), r.apart);
-  EXPECT_LT(r.apart, 0.0100);
-}
-
-TEST(ExtractSkeleton, CheburashkaSymmetryGroupsAgreeOnTheBenchmarksSeed8Remeshing) {
-  // The benchmark's seed-8 triangulations of the cheburashka's 12 poses. Its ears lie 5.4% apart in distance to
-  // the face as given and 4.7% remeshed, on either side of the paper's 5% tolerance, so with groups by distance
-  // (ExtractOptions::twin_groups = false) one ear shared the arms' boundary value as given, and remeshed both ears
-  // shared one arm's: one arm then hung off another branch of the Reeb graph, and the shoulder joint and the
-  // chest's junction were 0.087 and 0.061 of the diagonal apart. Measured: 18 / 18 joints, 0.0157 of the diagonal
-  // apart with groups by distance; with mirror twins (group_mirror_twins.h) the same three pairs on both
-  // triangulations (ears, arms, feet), 18 / 18 joints, 0.0085 apart (0.0080 with FitJointsOptions::lambda 10).
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const GivenAndRemeshed s =
-      given_and_remeshed(data, "cheburashka", {0.993798, 0.918200, 0.915982, 1.059364, 0.917884, 0.952674,
-                                               1.012739, 0.989574, 1.005966, 1.052286, 0.962803, 0.912141});
-  const BothRuns r = extract_both(s);
-  const ExtractResult &a = r.given, &b = r.remeshed;
-  // Each remeshed extremity is the given one nearest it on the reference pose.
-  ASSERT_EQ(a.constraints.size(), b.constraints.size());
-  const size_t n = a.constraints.size();
-  std::vector<size_t> same(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::RowVector3d x = s.remeshed[0].V().row(b.constraints[i].vertex);
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t j = 0; j < n; ++j) {
-      const double dist = (s.d.poses[0].V().row(a.constraints[j].vertex) - x).norm();
-      if (dist < best) best = dist, same[i] = j;
-    }
-  }
-  int pairs = 0;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j) {
-      const bool together = b.constraints[i].symmetry_group == b.constraints[j].symmetry_group;
-      pairs += together;
-      EXPECT_EQ(together, a.constraints[same[i]].symmetry_group == a.constraints[same[j]].symmetry_group)
-          << "remeshed extremities " << i << " and " << j;
-    }
-  const double apart = r.apart;
-  std::printf("cheburashka (benchmark seed 8): %zu extremities, %d twin pairs, %zu / %zu joints as given / "
-              "remeshed, %.4f of the diagonal apart\n",
-              n, pairs, a.joints.size(), b.joints.size(), apart);
-  EXPECT_EQ(pairs, 3);  // ears, arms, feet
-  EXPECT_LT(apart, 0.010);
-}
-
-TEST(ExtractSkeleton, HorseNoseOnAStronglyJitteredRemeshing) {
-  // horse-16's reference and pose 7 remeshed as the benchmark's seed 4 does with --edge-jitter 0.3 (0.701794 and
-  // 1.147861 times the base edge length: 40k and 15k faces). Pose 7's source was once mapped below its nose, from
-  // where the extremities did not match; it was then mapped again (HarmonicFields.AMappedSourceTheExtremities...
-  // tests that retry). Its source must be at the nose and the extremities must match.
-  HSKEL_REQUIRE_SHARED(dir, "sumner-deftransfer/horse-poses");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"horse-16"})[0];
-  const std::vector<Mesh> m = test::remesh_like_the_benchmark(d, {0, 7}, {0.701794, 1.147861});
-  const int source = ClosestPointQuery(m[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-  ExtractOptions o;
-  o.refine.enabled = false;
-  ExtractResult r;
-  ASSERT_NO_THROW(r = extract_skeleton({&m[0], &m[1]}, source, o));
-  const double off = (m[1].V().row(r.poses[1].source_vertex) - d.poses[7].V().row(d.source_vertex)).norm() /
-                     d.poses[7].bbox_diagonal();
-  std::printf("horse-16 pose 7 (benchmark seed 4, edge jitter 0.3): source %s, %.3f of the diagonal from the nose, "
-              "largest extremity mismatch %.3f\n",
-              to_string(r.poses[1].source_method), off, r.poses[1].extremity_mismatch);
-  EXPECT_LT(off, 0.03);
-  EXPECT_LT(r.poses[1].extremity_mismatch, 0.5);
-}
-
-TEST(ExtractSkeleton, SyntheticFigureKeepsItsJointsOnTheBenchmarksRemeshingWithTheMeanCurvatureChange) {
-  // The benchmark's synthetic figure and its seed-1 remeshing (run_benchmark itself, CGAL's remeshing). D as the
-  // largest curvature change over the poses (but for one, the paper's rule) picks up each remeshed pose's own noise:
-  // measured, 16 / 15 joints as given / remeshed (one joint fewer), 0.0036 of the diagonal apart. As the mean
-  // change over the poses (ExtractOptions::curvature_change): 16 / 16, 0.0010 apart; CD-J2J to the truth 0.0094 /
-  // 0.0094 (0.0094 / 0.0093 with the largest). With FitJointsOptions::lambda 1: 0.0038, 0.0012, 0.0096 / 0.0094.
-  const BenchmarkDataset d = synthetic_dataset();
-  BenchmarkHooks hooks;
-  hooks.remesh = [](const Mesh& m, double edge) {
-    IsotropicRemeshOptions o;
-    o.target_edge_length = edge;
-    return isotropic_remesh(m, o);
-  };
-  auto run = [&](CurvatureChange change) {
-    BenchmarkOptions o;
-    o.seed = 1;
-    o.extract.score.curvature_change = change;
-    const BenchmarkRow r = run_benchmark({d}, hooks, o).at(0);
-    std::printf("synthetic (benchmark seed 1), D as the %s change: %d / %d joints as given / remeshed (%lld true), "
-                "invariance %.4f, CD-J2J to the truth %.4f / %.4f\n",
-                change == CurvatureChange::mean ? "mean" : "largest", r.given.joints,
-                r.remeshed.joints, static_cast<long long>(r.truth_joints), r.invariance_cd_j2j,
-                r.given.score.cd_j2j, r.remeshed.score.cd_j2j);
-    return r;
-  };
-  const BenchmarkRow largest = run(CurvatureChange::largest);
-  const BenchmarkRow mean = run(CurvatureChange::mean);
-  ASSERT_TRUE(mean.given.ran && mean.remeshed.ran);
-  EXPECT_EQ(mean.given.joints, mean.remeshed.joints);
-  EXPECT_LT(mean.invariance_cd_j2j, 0.002);
-  EXPECT_LE(mean.invariance_cd_j2j, largest.invariance_cd_j2j + 1e-4);
-  EXPECT_LT(mean.remeshed.score.cd_j2j, 0.012);
-}
-
-TEST(ExtractSkeleton, CheburashkaPointedHandsAgreeOnTheBenchmarksRemeshing) {
-  // The cheburashka's hands taper to a point: their tip's section is 0.06-0.07 of their median radius. Measured in
-  // local radii the tip margin covers little of the taper, where the articulation change has a second peak whose
-  // height, against the arm joint's, depends on the triangulation. Measured in the median radius
-  // (ExtractOptions::pointed_tip_ratio) it covers 1.5 of them. On the benchmark's seed-3 and seed-5 triangulations
-  // (edge lengths by pose below, times the base), the joints as given and remeshed were 0.0113 and 0.0111 of the
-  // diagonal apart with local radii, 0.0097 and 0.0097 with the median radius at the hands (0.0079 / 0.0084 and
-  // 0.0062 / 0.0064 with the twenty-fourth session's code).
-  HSKEL_REQUIRE_SHARED(dir, "hyperspectral-skinning-gt/cheburashka-all");
-  const std::string data = std::filesystem::path(dir).parent_path().parent_path().string();
-  const BenchmarkDataset d = load_shared_datasets(data, {"cheburashka"})[0];
-  const std::map<int, std::vector<double>> factors{
-      {3, {1.057579, 1.089437, 0.942782, 0.933740, 0.918297, 1.060857, 1.007113, 0.967128, 1.070068, 0.905050,
-           1.016329, 0.913508}},
-      {5, {1.021101, 1.008148, 1.008914, 1.058934, 0.914372, 1.019456, 1.037781, 0.910126, 0.971364, 0.967817,
-           1.086217, 1.031974}}};
-  std::vector<size_t> all(d.poses.size());
-  std::iota(all.begin(), all.end(), size_t{0});
-  std::vector<const Mesh*> given;
-  for (const Mesh& m : d.poses) given.push_back(&m);
-  for (const auto& [seed, factor] : factors) {
-    ASSERT_EQ(d.poses.size(), factor.size());
-    const std::vector<Mesh> remeshed = test::remesh_like_the_benchmark(d, all, factor);
-    std::vector<const Mesh*> poses;
-    for (const Mesh& m : remeshed) poses.push_back(&m);
-    const int source =
-        ClosestPointQuery(remeshed[0]).nearest_vertex(d.poses[0].V().row(d.source_vertex).transpose());
-    auto apart = [&](double ratio) {
-      ExtractOptions o;
-      o.score.pointed_tip_ratio = ratio;
-      const ExtractResult a = extract_skeleton(given, d.source_vertex, o), b = extract_skeleton(poses, source, o);
-      const double x = mean_joints_apart(a, b, d.poses);
-      std::printf("cheburashka (benchmark seed %d), pointed_tip_ratio %.2f: %zu / %zu joints as given / remeshed, "
-                  "%.4f of the diagonal apart\n", seed, ratio, a.joints.size(), b.joints.size(), x);
-      return x;
-    };
-    const double local = apart(0.0), pointed = apart(ExtractOptions{}.score.pointed_tip_ratio);
-    EXPECT_LT(pointed, 0.0105) << "seed " << seed;
-    EXPECT_LT(pointed, local - 0.001) << "seed " << seed;
   }
 }
 
