@@ -160,7 +160,7 @@ TEST(ReadSkeleton, OptionsAreGroupedAsExtractOptions) {
   for (const char* group : {"source", "constraints", "reeb", "correspondence", "score", "detection",
                             "placement", "topology", "refine"})
     EXPECT_TRUE(o.at(group).is_object()) << group;
-  EXPECT_EQ(o.size(), 11u);  // reference, threads and the nine groups
+  EXPECT_EQ(o.size(), 12u);  // reference, threads, keep_geometry and the nine groups
 }
 
 TEST(ReadSkeleton, GraphSkeletonOfAPeer) {
