@@ -13,6 +13,10 @@
 namespace hskel {
 namespace {
 
+// A vertex nearer its bone than this (/ diagonal) counts as this near: 1/d^2 stays within what a factorisation
+// resolves beside the Laplacian's entries (a vertex on a bone, like a capped tube's end centre, would give infinity).
+constexpr double kNearestDistance = 1e-3;
+
 // Per vertex: the influence(s) it attaches to (nearest seen bone, ties shared) and that bone's distance.
 struct Attachment {
   std::vector<std::vector<int>> owner;  // per vertex
@@ -61,7 +65,7 @@ Attachment attach(const Mesh& mesh, const std::vector<BoneSegments>& bones, cons
     for (const Candidate& c : cand)
       if (c.d <= limit && (c.influence == seen->influence || !rays || rays->segment_free(x, c.point, o.ray_margin * diag)))
         a.owner[v].push_back(c.influence);
-    a.distance[v] = std::max(seen->d / diag, 1e-9);
+    a.distance[v] = std::max(seen->d / diag, kNearestDistance);
   }
   return a;
 }
