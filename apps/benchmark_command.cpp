@@ -22,7 +22,7 @@ struct BenchmarkArgs {
   std::string data = "../shared/data", out = "benchmark-out";
   std::vector<std::string> sets;
   BenchmarkOptions options;
-  bool no_paper = false;
+  bool no_paper = false, no_rig = false, no_leave_one_out = false;
 };
 
 BenchmarkHooks cgal_hooks() {
@@ -47,6 +47,8 @@ void run_benchmark_command(BenchmarkArgs& a, const Reporter& reporter) {
     a.sets.push_back("synthetic");
   }
   if (a.no_paper) a.options.paper_row = false;
+  if (a.no_rig) a.options.rig = false;
+  if (a.no_leave_one_out) a.options.rig_leave_one_out = false;
   const auto t0 = std::chrono::steady_clock::now();
   const auto sets = load_shared_datasets(a.data, a.sets, reporter);
   const auto rows = run_benchmark(sets, cgal_hooks(), a.options, reporter);
@@ -80,6 +82,8 @@ Command add_benchmark_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--edge-jitter", o.edge_jitter, "Relative spread of the per-pose edge lengths")
       ->capture_default_str();
   cmd->add_option("--tolerance", o.tolerance, "Matching tolerance / bbox diagonal")->capture_default_str();
+  cmd->add_flag("--no-rig", a->no_rig, "Skip the rig on the remeshed poses (its table and JSON)");
+  cmd->add_flag("--no-leave-one-out", a->no_leave_one_out, "Skip the rig's leave-one-out fits");
   cmd->add_flag("--no-paper", a->no_paper,
                 "Skip the paper's method on the remeshed poses (the hskel-paper rows)");
   cmd->add_option("--keep-remeshed", o.remeshed_dir,

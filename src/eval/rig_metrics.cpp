@@ -6,6 +6,7 @@
 #include "hskel/core/error.h"
 #include "hskel/mesh/closest_point.h"
 #include "hskel/rig/linear_blend_skinning.h"
+#include "hskel/rig/segment_by_bones.h"
 #include "hskel/skeleton/pose_geometry.h"
 
 namespace hskel {
@@ -90,6 +91,31 @@ double correspondence_error(const Rig& rig, const std::vector<Eigen::MatrixX3d>&
     sum += reconstruction_error(rig.correspondence[k].position, truth[k], diagonals[k]).rmse, ++n;
   }
   return n > 0 ? sum / n : 0.0;
+}
+
+double segmentation_agreement(const Rig& rig, const Eigen::VectorXi& labels, const std::vector<const Mesh*>& given,
+                              const std::vector<const Mesh*>& rigged) {
+  const int N = static_cast<int>(given.size()), R = rig.reference;
+  if (static_cast<int>(rigged.size()) != N || static_cast<int>(rig.correspondence.size()) != N)
+    throw InvalidInput("segmentation_agreement: one given and one rigged mesh per pose of the rig are needed");
+  const Mesh& g0 = *given[R];
+  for (const Mesh* m : given)
+    if (!same_connectivity(g0, *m)) throw InvalidInput("segmentation_agreement: the given poses do not share one triangulation");
+  const ClosestPointQuery on_reference(*rigged[R]);
+  long agree = 0, total = 0;
+  for (int k = 0; k < N; ++k) {
+    if (k == R) continue;
+    const Eigen::VectorXi carried = carry_labels(labels, rig.correspondence[k], *rigged[k]);
+    const ClosestPointQuery on_given(*given[k]);
+    for (int v = 0; v < rigged[k]->num_vertices(); ++v) {
+      const SurfacePoint s = on_given.closest(rigged[k]->V().row(v).transpose());
+      Eigen::Vector3d x = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c) x += s.barycentric[c] * g0.V().row(g0.F()(s.face, c)).transpose();
+      agree += carried[v] == labels[on_reference.nearest_vertex(x)];
+      ++total;
+    }
+  }
+  return total > 0 ? static_cast<double>(agree) / static_cast<double>(total) : 1.0;
 }
 
 }  // namespace hskel

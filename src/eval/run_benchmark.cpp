@@ -1,5 +1,8 @@
 #include "hskel/eval/run_benchmark.h"
 
+#include "hskel/eval/rig_metrics.h"
+#include "hskel/rig/segment_by_bones.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -27,6 +30,8 @@ bool BenchmarkOptions::is_valid(std::string* why) const {
   };
   if (!(edge_jitter >= 0.0 && edge_jitter < 1.0)) return fail("edge_jitter must be in [0, 1)");
   if (!(tolerance > 0.0)) return fail("tolerance must be positive");
+  std::string sub;
+  if (rig && !rig_options.is_valid(&sub)) return fail("rig_options: " + sub);
   return extract.is_valid(why);
 }
 
@@ -96,6 +101,46 @@ unsigned name_hash(const std::string& name) {
 // Uniform in [-1, 1] from the generator's raw output (std::uniform_real_distribution is not specified
 // bit-for-bit across standard libraries; this is, so the seed fixes the triangulations everywhere).
 double unit_jitter(std::mt19937& rng) { return 2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0; }
+
+// The rig on the remeshed poses and its scores against the poses as given, which share one triangulation.
+RigRun rig_run(const BenchmarkDataset& d, const std::vector<Mesh>& poses, const ExtractResult& skeleton,
+               const BenchmarkOptions& options, const Reporter& reporter) {
+  RigRun run;
+  try {
+    std::vector<const Mesh*> rigged, given;
+    for (const Mesh& m : poses) rigged.push_back(&m);
+    for (const Mesh& m : d.poses) given.push_back(&m);
+    RigOptions o = options.rig_options;
+    o.threads = options.extract.threads;
+    const bool reset = reset_peak_memory();
+    const double base_mb = resident_memory_mb();
+    const auto t0 = Clock::now();
+    const Rig rig = build_rig(rigged, skeleton, o);
+    run.seconds = seconds_since(t0);
+    if (reset) run.peak_mb = peak_memory_mb() - base_mb;
+    const int R = rig.reference;
+    const auto truth = true_correspondence(given, *rigged[R], R);
+    std::vector<double> diag;
+    for (const Mesh& m : d.poses) diag.push_back(m.bbox_diagonal());
+    const RigScore heat = reconstruction_score(rig, *rigged[R], truth, diag, true);
+    const RigScore fitted = reconstruction_score(rig, *rigged[R], truth, diag);
+    run.heat_rmse = heat.rmse, run.heat_max = heat.max;
+    run.fitted_rmse = fitted.rmse, run.fitted_max = fitted.max;
+    if (options.rig_leave_one_out) {
+      const RigScore loo = leave_one_out_score(rig, rigged, truth, diag, o);
+      run.loo_rmse = loo.rmse, run.loo_max = loo.max;
+    }
+    run.correspondence = correspondence_error(rig, truth, diag);
+    run.segmentation = segmentation_agreement(rig, segment_by_bones(rig).label, given, rigged);
+    run.ran = true;
+    reporter.info(d.name + ": rig in " + std::to_string(run.seconds) + " s, LBS RMSE fitted " +
+                  std::to_string(run.fitted_rmse) + ", bone heat " + std::to_string(run.heat_rmse) +
+                  " of the diagonal");
+  } catch (const Error& e) {
+    run.error = e.what();
+  }
+  return run;
+}
 
 }  // namespace
 
@@ -178,8 +223,10 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         if (d.source_vertex >= 0)
           source = ClosestPointQuery(poses[options.extract.reference])
                        .nearest_vertex(ref.V().row(d.source_vertex).transpose());
+        ExtractOptions remeshed_options = options.extract;
+        remeshed_options.keep_geometry = options.rig;
         row.remeshed =
-            extract_run(poses, source, d.truth, options.extract, options.tolerance, reporter, &remeshed);
+            extract_run(poses, source, d.truth, remeshed_options, options.tolerance, reporter, &remeshed);
         if (options.paper_row) {
           ExtractResult paper;
           row.paper = extract_run(poses, source, d.truth, paper_options(options.extract), options.tolerance,
@@ -232,6 +279,7 @@ std::vector<BenchmarkRow> run_benchmark(const std::vector<BenchmarkDataset>& dat
         const SideCount sides =
             count_wrong_sides(d.poses, poses, extremities, options.extract.reference, 2.0 * options.tolerance);
         row.wrong_sides = sides.wrong, row.side_checks = sides.checks;
+        if (options.rig) row.rig = rig_run(d, poses, remeshed, options, reporter);
       }
     }
 
@@ -367,8 +415,40 @@ std::string benchmark_markdown(const std::vector<BenchmarkRow>& rows) {
          "remeshed pose's source and that pose's source as given; \"wrong sides\" counts the remeshed poses' "
          "extremities that lie on another limb "
          "than the reference's (a swapped left and right), where the poses as given share one triangulation. "
-         "LBS reconstruction RMSE is not reported: the pipeline has no skinning weights "
-         "yet.\n";
+         "\n";
+  bool any_rig = false;
+  for (const auto& r : rows) any_rig = any_rig || r.rig.ran || !r.rig.error.empty();
+  if (any_rig) {
+    out << "\nThe rig on the remeshed poses (hskel rig), scored against the true material correspondence of the poses "
+           "as given:\n\n";
+    const std::vector<std::string> rig_head{"data set", "rig s", "peak MB", "bone heat RMSE / max",
+                                            "fitted RMSE / max", "leave-one-out RMSE / max", "correspondence",
+                                            "segmentation agreement"};
+    markdown_line(out, rig_head);
+    markdown_line(out, std::vector<std::string>(rig_head.size(), "---"));
+    for (const auto& r : rows) {
+      const RigRun& g = r.rig;
+      if (!g.ran && g.error.empty()) continue;
+      std::vector<std::string> c{r.name};
+      if (!g.ran) {
+        c.push_back("failed: " + g.error);
+        c.resize(rig_head.size(), "–");
+      } else {
+        auto pair = [](double a, double b) { return num(a, "%.4f") + " / " + num(b, "%.4f"); };
+        c.insert(c.end(), {num(g.seconds), num(g.peak_mb, "%.0f"), pair(g.heat_rmse, g.heat_max),
+                           "**" + pair(g.fitted_rmse, g.fitted_max) + "**",
+                           std::isfinite(g.loo_rmse) ? pair(g.loo_rmse, g.loo_max) : "–",
+                           num(g.correspondence, "%.4f"), num(g.segmentation, "%.3f")});
+      }
+      markdown_line(out, c);
+    }
+    out << "\nLBS errors are distances from each skinned reference vertex to its true position in the pose, over "
+           "the pose's diagonal: the RMSE is the mean over the poses but the reference, the max the largest vertex "
+           "error. Leave-one-out fits the weights without the pose it reconstructs (from that pose's own bone "
+           "transforms). \"correspondence\" is the RMSE of the rig's corresponding points against the truth; "
+           "\"segmentation agreement\" the fraction of the remeshed poses' vertices whose carried label is the "
+           "label at their true point on the reference.\n";
+  }
   bool any_source = false;
   for (const auto& r : rows) any_source = any_source || !r.source_note.empty();
   if (any_source) {
@@ -425,8 +505,21 @@ std::string benchmark_json(const std::vector<BenchmarkRow>& rows, const Benchmar
                        {"source_error", {{"mean", finite_or_null(r.source_error_mean)},
                                          {"max", finite_or_null(r.source_error_max)}}},
                        {"wrong_sides", r.wrong_sides >= 0 ? nlohmann::json(r.wrong_sides) : nlohmann::json(nullptr)},
-                       {"side_checks", r.side_checks},
-                       {"lbs_rmse", finite_or_null(r.lbs_rmse)}};
+                       {"side_checks", r.side_checks}};
+    {
+      const RigRun& g = r.rig;
+      nlohmann::json rig{{"ran", g.ran}};
+      if (!g.error.empty()) rig["error"] = g.error;
+      if (g.ran)
+        rig.update({{"seconds", g.seconds},
+                    {"peak_mb", finite_or_null(g.peak_mb)},
+                    {"heat", {{"rmse", g.heat_rmse}, {"max", g.heat_max}}},
+                    {"fitted", {{"rmse", g.fitted_rmse}, {"max", g.fitted_max}}},
+                    {"leave_one_out", {{"rmse", finite_or_null(g.loo_rmse)}, {"max", finite_or_null(g.loo_max)}}},
+                    {"correspondence_rmse", g.correspondence},
+                    {"segmentation_agreement", g.segmentation}});
+      row["rig"] = rig;
+    }
     if (r.paper_seconds > 0 && r.remeshed.ran) row["paper_over_ours"] = r.paper_seconds / r.remeshed.timings.total;
     if (r.peer.ran || !r.peer.error.empty()) {
       row["peer"] = run_json(r.peer);

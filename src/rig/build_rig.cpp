@@ -1,6 +1,7 @@
 #include "hskel/rig/build_rig.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -18,6 +19,15 @@
 
 namespace hskel {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// "rig: <what> in <seconds> s" as a debug line, from t0 on; t0 moves to now.
+void lap(const Reporter& reporter, const char* what, Clock::time_point& t0) {
+  const auto now = Clock::now();
+  reporter.debug(std::string("rig: ") + what + " in " + std::to_string(std::chrono::duration<double>(now - t0).count()) + " s");
+  t0 = now;
+}
 
 // A vertex counts towards an influence's twist where its weight there is at least this.
 constexpr double kTwistWeight = 0.1;
@@ -195,6 +205,7 @@ Rig build_rig(const std::vector<const Mesh*>& poses, const ExtractResult& x, con
     bones[b].emplace_back(x.positions[R].row(rig.skeleton.parent[c]).transpose(), x.positions[R].row(c).transpose());
   }
   reporter.progress("rig", 1.0 / 7.0);
+  auto t0 = Clock::now();
 
   // Operators and geodesic solvers: the extraction's when it kept them.
   std::vector<std::shared_ptr<const PoseGeometry>> geo(N);
@@ -208,7 +219,9 @@ Rig build_rig(const std::vector<const Mesh*>& poses, const ExtractResult& x, con
   });
 
   // 2. Bone heat.
+  lap(reporter, "operators", t0);
   rig.heat_weights = bone_heat_weights(ref, bones, o.heat, &geo[R]->ops, reporter);
+  lap(reporter, "bone heat", t0);
   reporter.progress("rig", 2.0 / 7.0);
 
   // 3. Correspondence.
@@ -222,6 +235,7 @@ Rig build_rig(const std::vector<const Mesh*>& poses, const ExtractResult& x, con
                                   : intrinsic_correspondence(ref, D, S, *poses[k], intrinsic_fields(x, *geo[k], k));
     });
   }
+  lap(reporter, "correspondence", t0);
   reporter.progress("rig", 3.0 / 7.0);
 
   fit_rig(rig, poses, o, reporter);
@@ -236,6 +250,7 @@ void fit_rig(Rig& rig, const std::vector<const Mesh*>& poses, const RigOptions& 
   if (!o.fit_poses.empty() && static_cast<int>(o.fit_poses.size()) != N)
     throw InvalidInput("fit_rig: fit_poses needs one entry per pose");
   const Mesh& ref = *poses[R];
+  auto t0 = Clock::now();
   // 4-6. Transforms and weights, in turn; the correspondence refined after skinning.
   Fit f;
   f.skeleton = &rig.skeleton;
@@ -249,11 +264,16 @@ void fit_rig(Rig& rig, const std::vector<const Mesh*>& poses, const RigOptions& 
   rig.transforms = fit_transforms(f, rig.heat_weights, nullptr, R, o);
   reporter.progress("rig", 4.0 / 7.0);
   const Eigen::MatrixX3d normals = vertex_normals(ref);
+  std::vector<std::unique_ptr<ClosestPointQuery>> queries(N);
+  if (o.closest_point_rounds > 0)
+    parallel_for(N, o.threads, [&](int k) {
+      if (!rig.identical_connectivity[k]) queries[k] = std::make_unique<ClosestPointQuery>(*poses[k]);
+    });
   for (int round = 0; round < o.closest_point_rounds; ++round) {
     std::vector<int> moved(N, 0);
     parallel_for(N, o.threads, [&](int k) {
       if (rig.identical_connectivity[k]) return;
-      const ClosestPointQuery query(*poses[k]);
+      const ClosestPointQuery& query = *queries[k];
       moved[k] = refine_by_closest_point(rig.correspondence[k], *poses[k], query,
                                          linear_blend_skinning(ref.V(), rig.heat_weights, rig.transforms[k]),
                                          skinned_normals(normals, rig.heat_weights, rig.transforms[k]),
@@ -265,6 +285,7 @@ void fit_rig(Rig& rig, const std::vector<const Mesh*>& poses, const RigOptions& 
     reporter.debug("rig: " + std::to_string(total) + " corresponding points at their skinned vertex's closest point");
     rig.transforms = fit_transforms(f, rig.heat_weights, nullptr, R, o);
   }
+  lap(reporter, "closest points and twists", t0);
   reporter.progress("rig", 5.0 / 7.0);
   // Weights fitted to the examples, then twists and weights in turn.
   rig.weights = fit_weights(f, rig.transforms, rig.heat_weights, o);
@@ -272,6 +293,7 @@ void fit_rig(Rig& rig, const std::vector<const Mesh*>& poses, const RigOptions& 
     rig.transforms = fit_transforms(f, rig.weights, &rig.transforms, R, o);
     rig.weights = fit_weights(f, rig.transforms, rig.heat_weights, o);
   }
+  lap(reporter, "weights and twists", t0);
   reporter.progress("rig", 6.0 / 7.0);
 
   // 7. Pose parameters.

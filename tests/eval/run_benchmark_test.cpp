@@ -77,7 +77,7 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   // tests/skeleton; this guards the protocol's scoring, e.g. joints compared in the wrong pose).
   EXPECT_LT(r.given.score.cd_j2j, 0.08);
   EXPECT_GT(r.given.score.recall, 0.4);
-  EXPECT_TRUE(std::isnan(r.lbs_rmse));
+  EXPECT_FALSE(r.rig.ran);  // the synthetic poses share no triangulation: no true correspondence
 
 #ifdef HSKEL_HAVE_CGAL
   ASSERT_TRUE(r.remeshed.ran) << r.remeshed.error;
@@ -120,7 +120,8 @@ TEST(RunBenchmark, SmokeRunOnTheSyntheticFigure) {
   ASSERT_EQ(j.at("rows").size(), 1u);
   const auto& jr = j["rows"][0];
   EXPECT_EQ(jr.at("name"), "synthetic");
-  EXPECT_TRUE(jr.at("lbs_rmse").is_null());  // NaN is written as null, not as invalid JSON
+  EXPECT_FALSE(jr.at("rig").at("ran").get<bool>());
+  EXPECT_TRUE(jr.at("source_error").at("mean").is_null() || jr.at("source_error").at("mean").is_number());
   EXPECT_TRUE(jr.at("paper_seconds").is_null());
   EXPECT_NEAR(jr["given"]["score"]["cd_j2j"].get<double>(), r.given.score.cd_j2j, 1e-12);
   // CD-J2J is the mean of its two directions, both written out.

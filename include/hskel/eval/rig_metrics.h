@@ -37,4 +37,11 @@ RigScore leave_one_out_score(const Rig& rig, const std::vector<const Mesh*>& pos
 double correspondence_error(const Rig& rig, const std::vector<Eigen::MatrixX3d>& truth,
                             const std::vector<double>& diagonals);
 
+// How often the segmentation agrees with itself across poses through the true correspondence: for every vertex of
+// every pose but the reference (rigged[k]), its label carried through the rig's correspondence (carry_labels)
+// against the label of the reference vertex nearest its true material point (the given poses share one
+// triangulation). The fraction agreeing, over all those vertices.
+double segmentation_agreement(const Rig& rig, const Eigen::VectorXi& labels, const std::vector<const Mesh*>& given,
+                              const std::vector<const Mesh*>& rigged);
+
 }  // namespace hskel

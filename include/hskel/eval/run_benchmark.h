@@ -25,6 +25,7 @@
 #include "hskel/core/reporter.h"
 #include "hskel/eval/skeleton_metrics.h"
 #include "hskel/mesh/mesh.h"
+#include "hskel/rig/build_rig.h"
 #include "hskel/skeleton/extract_skeleton.h"
 
 namespace hskel {
@@ -57,6 +58,11 @@ struct BenchmarkOptions {
   // Also run the paper's method on the remeshed poses (BenchmarkRow::paper): ExtractOptions::paper() with the
   // reference and the threads of `extract`.
   bool paper_row = true;
+  // Also build the rig on the remeshed poses and score its reconstruction (BenchmarkRow::rig), where the poses as
+  // given share one triangulation; with rig_leave_one_out, every pose left out of the weights' fit in turn too.
+  bool rig = true;
+  bool rig_leave_one_out = true;
+  RigOptions rig_options;
   // When set, every remeshed pose is written there as <set>_<pose>.obj, and where both runs of a set succeed,
   // their skeletons as <set>_given.json and <set>_remeshed.json (the skeleton.json schema).
   std::string remeshed_dir;
@@ -81,6 +87,20 @@ struct BenchmarkRun {
   SkeletonScore score;
 };
 
+// The rig built on the remeshed poses, scored against the true material correspondence (rig_metrics.h): every
+// error over its pose's diagonal, the RMSE a mean over the poses but the reference, the max the largest vertex error.
+struct RigRun {
+  bool ran = false;  // false: not attempted (no remeshed run, no shared triangulation) or failed (`error`)
+  std::string error;
+  double seconds = kNotMeasured;  // build_rig
+  double peak_mb = kNotMeasured;  // resident memory it added at its peak
+  double heat_rmse = kNotMeasured, heat_max = kNotMeasured;      // bone-heat weights
+  double fitted_rmse = kNotMeasured, fitted_max = kNotMeasured;  // weights fitted to the poses
+  double loo_rmse = kNotMeasured, loo_max = kNotMeasured;        // each pose left out of the fit
+  double correspondence = kNotMeasured;  // the rig's correspondence against the truth, RMSE
+  double segmentation = kNotMeasured;    // labels agreeing across poses (segmentation_agreement)
+};
+
 struct BenchmarkRow {
   std::string name;
   std::string source_note;
@@ -103,9 +123,7 @@ struct BenchmarkRow {
   // the same index: more than twice the tolerance apart counts as a wrong side (a swapped twin or another limb).
   // -1 when not measured.
   int wrong_sides = -1, side_checks = 0;
-  // LBS reconstruction RMSE of the posed meshes from the extracted rig: needs skinning weights, which the
-  // pipeline does not compute yet, so it stays NaN and the report says so.
-  double lbs_rmse = kNotMeasured;
+  RigRun rig;                  // the rig on the remeshed poses (BenchmarkOptions::rig)
 };
 
 // Runs the protocol on every data set, in order. A set whose extraction throws keeps its row with the error

@@ -34,8 +34,8 @@ struct RigOptions {
   FitSkinWeightsOptions fit;          // [hskel]
   double correspondence_near = 0.05;  // a distance's residual is relative to it plus this / sqrt(area) [hskel]
   double correspondence_f_scale = 0.02;  // the harmonic value's residual unit [hskel]
-  int alternations = 2;               // twist and weight fits after the first, per round [hskel]; 0: one fit
-  int closest_point_rounds = 3;       // correspondence refinements after skinning (step 5) [hskel]; 0: none
+  int alternations = 1;               // twist and weight fits after the first [hskel]; 0: one fit
+  int closest_point_rounds = 2;       // correspondence refinements after skinning (step 5) [hskel]; 0: none
   double closest_point_reach = 0.05;  // a closest point farther than this / diagonal from its skinned vertex is ignored
   // Poses the weights are fitted to (empty: all); the others are posed by their transforms only (leave-one-out).
   std::vector<bool> fit_poses;
