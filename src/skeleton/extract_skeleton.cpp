@@ -11,6 +11,7 @@
 #include "correspond_isocurves.h"
 #include "detect_joints.h"
 #include "harmonic_fields.h"
+#include "hskel/reeb/resample_isocurve.h"
 #include "map_pose_sources.h"
 #include "pipeline.h"
 #include "place_junctions.h"
@@ -52,10 +53,14 @@ void report_stages(const PoseSources& sources, HarmonicFields& fields, ReebTrees
   for (const auto& b : trees.tree[R].branches) res.branch_parent.push_back(b.parent);
   res.branch_profile.resize(profiles.size());
   for (size_t b = 0; b < profiles.size(); ++b)
-    for (size_t t = 0; t < corr.branch[b].size(); ++t)
-      res.branch_profile[b].push_back({corr.branch[b][t].value, profiles[b].arc[t], profiles[b].D[t],
-                                       profiles[b].A[t], profiles[b].score[t],
-                                       corr.branch[b][t].curve[R]->center});
+    for (size_t t = 0; t < corr.branch[b].size(); ++t) {
+      ExtractResult::ProfileSample ps{corr.branch[b][t].value, profiles[b].arc[t], profiles[b].D[t],
+                                      profiles[b].A[t], profiles[b].score[t], corr.branch[b][t].curve[R]->center,
+                                      {}};
+      for (const Isocurve* c : corr.branch[b][t].curve)
+        ps.curve.push_back(resample_isocurve(*c, ExtractResult::kProfileCurvePoints));
+      res.branch_profile[b].push_back(std::move(ps));
+    }
 }
 
 }  // namespace

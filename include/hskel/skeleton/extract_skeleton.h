@@ -79,7 +79,11 @@ struct ExtractResult {
     double A = 0.0;         // smoothed articulation change, degrees
     double score = 0.0;     // smoothed S
     Eigen::Vector3d center = Eigen::Vector3d::Zero();  // isocurve centre on the reference
+    // The corresponding isocurve (or limb section) in every pose, kProfileCurvePoints points evenly along it
+    // (resample_isocurve): what a report draws coloured by D.
+    std::vector<Eigen::MatrixX3d> curve;
   };
+  static constexpr int kProfileCurvePoints = 24;
   std::vector<std::vector<ProfileSample>> branch_profile;
   std::vector<PoseReport> poses;
   std::string source_choice;                        // why the source was chosen, when it was chosen automatically
