@@ -55,6 +55,11 @@ class HeatGeodesicSolver {
   // Poisson field's source disc, reused instead of factoring L once more).
   Eigen::VectorXd distance_with(const CholeskySolver& poisson, const std::vector<int>& sources) const;
 
+  // The Poisson step's factorisation: L with the first vertex of each connected component and every
+  // unreferenced vertex fixed (in that order), for other solves of L that fix the same vertices (the conformal
+  // factor); null when built with own_poisson_solver = false.
+  const CholeskySolver* poisson_solver() const { return poisson_.get(); }
+
  private:
   const Mesh* mesh_;
   Eigen::VectorXd divergence(const std::vector<int>& sources) const;
