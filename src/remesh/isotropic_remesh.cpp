@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -52,6 +53,26 @@ Mesh isotropic_remesh(const Mesh& mesh, const IsotropicRemeshOptions& options, c
       options.target_edge_length > 0.0 ? options.target_edge_length : options.relative_edge_length * mesh.bbox_diagonal();
   reporter.info("remeshing " + std::to_string(mesh.num_faces()) + " faces to target edge length " +
                 std::to_string(length));
+  if (options.fill_holes) {
+    // One hole at a time: filling one changes the halfedge range, so the border is looked for again.
+    for (bool filled = true; filled;) {
+      filled = false;
+      for (auto h : sm.halfedges())
+        if (sm.is_border(h)) {
+          std::vector<SurfaceMesh::Face_index> patch;
+          std::vector<SurfaceMesh::Vertex_index> added;
+          try {
+            PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(patch), std::back_inserter(added));
+          } catch (const std::exception& e) {
+            throw SolverFailure(std::string("CGAL hole filling failed: ") + e.what());
+          }
+          filled = !patch.empty();
+          break;
+        }
+    }
+    if (!CGAL::is_closed(sm)) throw SolverFailure("isotropic remeshing: a hole could not be filled");
+    reporter.debug("holes filled before remeshing");
+  }
   try {
     std::vector<SurfaceMesh::Halfedge_index> border;
     PMP::border_halfedges(faces(sm), sm, std::back_inserter(border));

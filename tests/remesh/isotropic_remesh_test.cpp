@@ -32,6 +32,23 @@ TEST(IsotropicRemesh, SphereStaysASphereWithANewTriangulation) {
   for (int i = 0; i < r.num_vertices(); ++i) EXPECT_NEAR(r.V().row(i).norm(), 1.0, 0.01);
 }
 
+TEST(IsotropicRemesh, FillHolesClosesTheSurface) {
+  const Mesh tube = test::open_cylinder(0.5, 2.0, 32, 40);  // two boundary loops
+  ASSERT_EQ(tube.report().boundary_loops, 2);
+  IsotropicRemeshOptions o;
+  o.target_edge_length = 0.1;
+  o.fill_holes = true;
+  const Mesh closed = isotropic_remesh(tube, o);
+  EXPECT_EQ(closed.report().boundary_loops, 0);
+  EXPECT_EQ(closed.report().euler_characteristic, 2);
+  EXPECT_EQ(closed.num_components(), 1);
+  // The faired caps are domes: more area than two flat discs of radius 0.5, less than two hemispheres.
+  EXPECT_GT(closed.area(), tube.area() + 2.0 * M_PI * 0.25);
+  EXPECT_LT(closed.area(), tube.area() + 2.0 * 2.0 * M_PI * 0.25);
+  o.fill_holes = false;
+  EXPECT_EQ(isotropic_remesh(tube, o).report().boundary_loops, 2);
+}
+
 TEST(IsotropicRemesh, InvalidOptionsThrow) {
   IsotropicRemeshOptions o;
   o.relative_edge_length = 0.0;

@@ -19,6 +19,10 @@ struct IsotropicRemeshOptions {
   int iterations = 3;
   // Keep boundary edges (holes) where they are: they are only split, never moved or collapsed.
   bool protect_boundaries = true;
+  // Close every hole first (CGAL's triangulate_refine_and_fair_hole: a patch refined to the border's density and
+  // faired), so that the result is a closed surface, as a watertight benchmark wants; protect_boundaries then has
+  // nothing left to protect.
+  bool fill_holes = false;
 
   bool is_valid(std::string* why) const;
 };
