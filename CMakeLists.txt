@@ -71,7 +71,7 @@ if(HSKEL_BUILD_APPS)
   # One file per subcommand; the CGAL ones only with the CGAL target.
   file(GLOB HSKEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
   if(NOT HSKEL_HAVE_CGAL)
-    list(FILTER HSKEL_APP_SOURCES EXCLUDE REGEX ".*/apps/(remesh|mcf_skeleton)_command[.]cpp$")
+    list(FILTER HSKEL_APP_SOURCES EXCLUDE REGEX ".*/apps/(remesh|mcf_skeleton|retrieve_benchmark)_command[.]cpp$")
   endif()
   add_executable(hskel_cli ${HSKEL_APP_SOURCES})
   set_target_properties(hskel_cli PROPERTIES OUTPUT_NAME hskel)

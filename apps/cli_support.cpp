@@ -3,12 +3,16 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hskel/core/error.h"
 #include "hskel/io/write_mesh.h"
+#include "hskel/io/write_signatures.h"
 #include "hskel/io/write_skeleton.h"
 #include "hskel/mesh/closest_point.h"
 #include "hskel/skeleton/extract_skeleton.h"
@@ -127,6 +131,98 @@ void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>&
       "%.3f\n",
       read_seconds, r.timings.map_source, r.timings.harmonic, r.timings.reeb, r.timings.joints,
       r.timings.optimise, r.timings.total);
+}
+
+void add_signature_flags(CLI::App* cmd, ShapeSignatureOptions& o) {
+  const std::map<std::string, FieldConstraints> constraints{{"centre", FieldConstraints::centre},
+                                                            {"pipeline", FieldConstraints::pipeline},
+                                                            {"diameter", FieldConstraints::diameter}};
+  cmd->add_option(
+         "--constraints", o.field.constraints,
+         "Constraints of the harmonic field: centre (source at the surface's centre, the Poisson maxima as "
+         "extremities), pipeline (choose_source's source, as extract does), diameter (source and sink at the "
+         "geodesic diameter's ends)")
+      ->transform(CLI::CheckedTransformer(constraints, CLI::ignore_case))
+      ->capture_default_str();
+  cmd->add_option("--levels", o.isocurves.levels, "Isovalues of NL and IGC")->capture_default_str();
+  const std::map<std::string, LengthScale> scales{{"sqrt-area", LengthScale::sqrt_area},
+                                                  {"bbox-diagonal", LengthScale::bbox_diagonal}};
+  cmd->add_option("--length-scale", o.isocurves.length_scale,
+                  "NL's length scale: sqrt-area (intrinsic) or bbox-diagonal (the paper's)")
+      ->transform(CLI::CheckedTransformer(scales, CLI::ignore_case))
+      ->capture_default_str()
+      ->group("Advanced");
+  cmd->add_option("--curvature-smoothing", o.curvature_smoothing,
+                  "Heat-smoothing radius of K before IGC / sqrt(area); 0: raw")
+      ->capture_default_str()
+      ->group("Advanced");
+  cmd->add_option("--cf-bins", o.cf_bins, "Bins of the conformal-factor histogram")
+      ->capture_default_str()
+      ->group("Advanced");
+  cmd->add_option("--cf-range", o.cf_range, "The conformal-factor histogram covers [-R, R]")
+      ->capture_default_str()
+      ->group("Advanced");
+  cmd->add_option("--centre-samples", o.field.centre_samples,
+                  "Farthest-point samples of the centre's centricity")
+      ->capture_default_str()
+      ->group("Advanced");
+  cmd->add_option("--min-persistence", o.field.harmonic.min_persistence,
+                  "Relative persistence of an extremity")
+      ->capture_default_str()
+      ->group("Advanced");
+}
+
+void add_retrieval_flags(CLI::App* cmd, RetrievalOptions& o) {
+  add_signature_flags(cmd, o.signature);
+  const std::map<std::string, HistogramDistance> distances{{"l1", HistogramDistance::l1},
+                                                           {"l2", HistogramDistance::l2},
+                                                           {"chi2", HistogramDistance::chi_squared},
+                                                           {"emd", HistogramDistance::emd}};
+  cmd->add_option("--distance", o.distance,
+                  "Default histogram distance (every one is scored): l1, l2, chi2, emd")
+      ->transform(CLI::CheckedTransformer(distances, CLI::ignore_case))
+      ->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Signatures computed in parallel (0: every core)")
+      ->capture_default_str();
+}
+
+void write_retrieval(const std::string& dir, const RetrievalReport& r, const RetrievalOptions& options,
+                     const Reporter& reporter) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(dir + ": cannot create the output directory (" + ec.message() + ")");
+  const fs::path d(dir);
+  write_text((d / "retrieval.md").string(), retrieval_markdown(r));
+  write_text((d / "retrieval.json").string(), retrieval_json(r));
+  write_signatures((d / "signatures.json").string(), (d / "signatures.csv").string(), r.names, r.signatures,
+                   options.signature);
+  nlohmann::json distances;
+  distances["format"] = "hskel-distances";
+  distances["version"] = 1;
+  distances["distance"] = to_string(r.distance);
+  distances["names"] = r.names;
+  distances["classes"] = r.classes;
+  for (Descriptor c : all_descriptors()) {
+    const Eigen::MatrixXd D = signature_distances(r.signatures, c, r.distance);
+    nlohmann::json rows = nlohmann::json::array();
+    for (int i = 0; i < D.rows(); ++i)
+      rows.push_back(std::vector<double>(D.row(i).data(), D.row(i).data() + D.cols()));
+    distances["matrices"][to_string(c)] = rows;
+  }
+  write_text((d / "distances.json").string(), distances.dump() + "\n");
+  const fs::path table = d / "precision_recall.dat", script = d / "precision_recall.gp",
+                 image = d / "precision_recall.png";
+  write_text(table.string(), precision_recall_table(r));
+  write_text(script.string(), precision_recall_gnuplot(r, table.string(), image.string()));
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    reporter.warn("gnuplot is not installed: " + image.string() + " not drawn (the curves are in " +
+                  table.string() + "; apt-get install gnuplot-nox, then gnuplot " + script.string() + ")");
+    return;
+  }
+  const std::string command = "gnuplot '" + script.string() + "'";
+  if (std::system(command.c_str()) != 0)
+    reporter.warn("gnuplot failed on " + script.string() + ": " + image.string() + " not drawn");
 }
 
 }  // namespace hskel::cli

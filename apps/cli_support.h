@@ -12,6 +12,8 @@
 #include "hskel/core/reporter.h"
 #include "hskel/harmonic/harmonic_field.h"
 #include "hskel/mesh/mesh.h"
+#include "hskel/signature/retrieve.h"
+#include "hskel/signature/shape_signature.h"
 #include "hskel/skeleton/extract_options.h"
 
 namespace hskel::cli {
@@ -40,9 +42,12 @@ Command add_synth_command(CLI::App& app, Context& ctx);
 Command add_example_command(CLI::App& app, Context& ctx);
 Command add_pose_gltf_command(CLI::App& app, Context& ctx);
 Command add_benchmark_command(CLI::App& app, Context& ctx);
+Command add_signature_command(CLI::App& app, Context& ctx);
+Command add_retrieve_command(CLI::App& app, Context& ctx);
 #ifdef HSKEL_HAVE_CGAL
 Command add_remesh_command(CLI::App& app, Context& ctx);
 Command add_mcf_skeleton_command(CLI::App& app, Context& ctx);
+Command add_retrieve_benchmark_command(CLI::App& app, Context& ctx);
 #endif
 
 // Log lines at their spdlog level (debug ones only when verbose); progress as debug lines when verbose, else
@@ -74,5 +79,18 @@ void write_text(const std::string& path, const std::string& text);
 void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
                  const ExtractOptions& options, const std::string& out_dir, double read_seconds,
                  const Reporter& reporter);
+
+// The shape-signature flags shared by signature, retrieve and retrieve-benchmark (the field's constraints,
+// the levels, the length scale, the conformal-factor histogram), the tuning ones under "Advanced".
+void add_signature_flags(CLI::App* cmd, ShapeSignatureOptions& options);
+// retrieve's and retrieve-benchmark's flags on top of those: the default distance and the threads.
+void add_retrieval_flags(CLI::App* cmd, RetrievalOptions& options);
+
+// Writes a retrieval report to `dir` (created): retrieval.md, retrieval.json, signatures.json,
+// signatures.csv, distances.json (every descriptor's matrix under the default distance), precision_recall.dat
+// and .gp, and precision_recall.png drawn by gnuplot when it is installed (one warning line otherwise).
+// Throws IoError.
+void write_retrieval(const std::string& dir, const RetrievalReport& report, const RetrievalOptions& options,
+                     const Reporter& reporter);
 
 }  // namespace hskel::cli

@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
       cli::add_extract_command(app, ctx),   cli::add_eval_command(app, ctx),
       cli::add_synth_command(app, ctx),     cli::add_example_command(app, ctx),
       cli::add_pose_gltf_command(app, ctx), cli::add_benchmark_command(app, ctx),
+      cli::add_signature_command(app, ctx), cli::add_retrieve_command(app, ctx),
 #ifdef HSKEL_HAVE_CGAL
       cli::add_remesh_command(app, ctx),    cli::add_mcf_skeleton_command(app, ctx),
+      cli::add_retrieve_benchmark_command(app, ctx),
 #endif
   };
   // Set after the subcommands exist, so that they do not inherit it.

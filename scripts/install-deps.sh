@@ -6,6 +6,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update
+# gnuplot-nox draws hskel retrieve's precision/recall plot (without it the numbers are still written).
 $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libsuitesparse-dev libceres-dev \
@@ -13,4 +14,5 @@ $SUDO apt-get install -y --no-install-recommends \
   libtinygltf-dev libstb-dev libassimp-dev \
   libgtest-dev libgmock-dev googletest libbenchmark-dev \
   libnanoflann-dev \
-  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
+  gnuplot-nox

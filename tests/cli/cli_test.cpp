@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "hskel/io/read_skeleton.h"
+#include "hskel/io/write_mesh.h"
+#include "signature/signature_shapes.h"
 #include "test_support.h"
 
 namespace hskel {
@@ -183,6 +185,58 @@ void expect_one_line_error(const CliRun& r, const std::string& message) {
   ASSERT_EQ(lines.size(), 1u) << r.err;
   EXPECT_EQ(lines[0].rfind("[error] ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find(message), std::string::npos) << lines[0];
+}
+
+TEST_F(Cli, SignatureAndRetrieve) {
+  // The figure's three poses and two cups meshed on two grids, labelled by class.
+  std::vector<std::string> meshes = poses_;
+  for (int k = 0; k < 2; ++k) {
+    meshes.push_back(dir_->file("cup_" + std::to_string(k) + ".obj"));
+    write_mesh(meshes.back(), test::implicit_shape("cup", k == 0 ? 0.04 : 0.047, {0.5 * k, 0.2, 0.1}));
+  }
+  std::ofstream labels(dir_->file("labels.txt"));
+  labels << "# file class\npose_00.obj figure\npose_01.obj figure\npose_02.obj figure\ncup_0.obj cup\n"
+         << dir_->file("cup_1.obj") << "  cup\n";
+  labels.close();
+
+  std::vector<std::string> args{"signature"};
+  args.insert(args.end(), meshes.begin(), meshes.end());
+  args.insert(args.end(), {"-o", dir_->file("sig"), "--levels", "32"});
+  const CliRun s = hskel(*dir_, args);
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto sig = nlohmann::json::parse(read_text(dir_->file("sig/signatures.json")));
+  ASSERT_EQ(sig["shapes"].size(), 5u);
+  EXPECT_EQ(sig["shapes"][0]["name"], "pose_00.obj");
+  EXPECT_EQ(sig["shapes"][0]["nl"].size(), 32u);
+  EXPECT_NE(read_text(dir_->file("sig/signatures.csv")).find("pose_02.obj,IGC,31,"), std::string::npos);
+
+  args = {"retrieve", "--labels", dir_->file("labels.txt")};
+  args.insert(args.end(), meshes.begin(), meshes.end());
+  args.insert(args.end(), {"-o", dir_->file("ret"), "--distance", "chi2", "--threads", "1"});
+  const CliRun r = hskel(*dir_, args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| **CF** | chi2 |"), std::string::npos) << r.out;
+  for (const char* f : {"retrieval.md", "retrieval.json", "signatures.json", "signatures.csv",
+                        "distances.json", "precision_recall.dat", "precision_recall.gp"})
+    EXPECT_TRUE(std::ifstream(dir_->file(std::string("ret/") + f)).good()) << f;
+  const auto j = nlohmann::json::parse(read_text(dir_->file("ret/retrieval.json")));
+  EXPECT_EQ(j["default_distance"], "chi2");
+  EXPECT_EQ(j["shapes"][4]["class"], "cup");
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    EXPECT_TRUE(std::ifstream(dir_->file("ret/precision_recall.png")).good());
+  else
+    EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos) << r.err;
+
+  // A mesh without a label: one line naming it and the labels file, exit 1.
+  std::ofstream partial(dir_->file("partial.txt"));
+  partial << "pose_00.obj figure\n";
+  partial.close();
+  const CliRun bad = hskel(*dir_, {"retrieve", "--labels", dir_->file("partial.txt"), poses_[0], poses_[1],
+                                   "-o", dir_->file("bad")});
+  EXPECT_EQ(bad.status, 1);
+  ASSERT_EQ(bad.err_lines().size(), 1u) << bad.err;
+  EXPECT_NE(bad.err.find("pose_01.obj"), std::string::npos);
+  EXPECT_NE(bad.err.find("partial.txt"), std::string::npos);
 }
 
 TEST_F(Cli, ErrorsAreOneLineAndANonZeroExit) {
