@@ -213,7 +213,7 @@ std::string precision_recall_gnuplot(const RetrievalReport& r, const std::string
   out << "plot ";
   for (size_t k = 0; k < rows.size(); ++k)
     out << (k ? ", \\\n     " : "") << "'" << table_file << "' using 1:" << k + 2
-        << " with linespoints title '" << to_string(rows[k]->descriptor) << "'";
+        << " with linespoints lw 2 title '" << to_string(rows[k]->descriptor) << "'";
   out << "\n";
   return out.str();
 }
