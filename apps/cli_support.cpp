@@ -139,9 +139,9 @@ void add_signature_flags(CLI::App* cmd, ShapeSignatureOptions& o) {
                                                             {"diameter", FieldConstraints::diameter}};
   cmd->add_option(
          "--constraints", o.field.constraints,
-         "Constraints of the harmonic field: centre (source at the surface's centre, the Poisson maxima as "
-         "extremities), pipeline (choose_source's source, as extract does), diameter (source and sink at the "
-         "geodesic diameter's ends)")
+         "Constraints of the harmonic field: diameter (f = 0 and 1 at the ends of the geodesic diameter), "
+         "pipeline (choose_source's source and the Poisson maxima, as extract does), centre (the surface's "
+         "centre and the Poisson maxima from it)")
       ->transform(CLI::CheckedTransformer(constraints, CLI::ignore_case))
       ->capture_default_str();
   cmd->add_option("--levels", o.isocurves.levels, "Isovalues of NL and IGC")->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "hskel/core/error.h"
 #include "hskel/geometry/heat_smooth.h"
@@ -68,7 +69,9 @@ ShapeSignature shape_signature(const Mesh& input, const ShapeSignatureOptions& o
   s.constraints = options.field.constraints;
   s.dropped_components = std::max(0, input.num_components() - 1);
   std::vector<int> to_input;
-  const Mesh mesh = s.dropped_components > 0 ? extract_component(input, 0, &to_input) : input;
+  std::optional<Mesh> largest;
+  if (s.dropped_components > 0) largest = extract_component(input, 0, &to_input);
+  const Mesh& mesh = largest ? *largest : input;
   if (s.dropped_components > 0)
     reporter.warn("the mesh has " + std::to_string(input.num_components()) +
                   " connected components; the signature describes the largest (" +
