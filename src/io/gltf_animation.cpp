@@ -383,6 +383,18 @@ std::vector<PosedFrame> pose_gltf_animation(const GltfSkinnedMesh& skinned, cons
   return out;
 }
 
+std::vector<PosedFrame> pose_gltf_keys(const GltfSkinnedMesh& skinned, const std::string& animation_name) {
+  const int a = find_gltf_animation(skinned, animation_name);
+  std::vector<double> times;
+  for (const auto& ch : skinned.clips[a].channels) times.insert(times.end(), ch.times.begin(), ch.times.end());
+  if (times.empty()) throw InvalidInput(skinned.source + ": animation '" + animation_name + "' has no key");
+  std::sort(times.begin(), times.end());
+  std::vector<PosedFrame> out;
+  for (double t : times)
+    if (out.empty() || t - out.back().time > 1e-6) out.push_back(pose_gltf_at(skinned, a, t));
+  return out;
+}
+
 WeldedSkin weld_gltf_skin(const GltfSkinnedMesh& skinned, const ReadMeshOptions& options,
                           const Reporter& reporter) {
   WeldedSkin w;

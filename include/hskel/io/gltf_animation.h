@@ -105,6 +105,11 @@ PosedFrame pose_gltf_at(const GltfSkinnedMesh& skinned, int animation, double ti
 std::vector<PosedFrame> pose_gltf_animation(const GltfSkinnedMesh& skinned, const std::string& animation_name,
                                             int frames);
 
+// One frame at every key time of the named animation (the union of its channels' key times, increasing; times
+// closer than 1e-6 s are one), e.g. the poses of a GLB written by write_gltf_rig. Throws IoError as
+// find_gltf_animation, InvalidInput when the animation has no key.
+std::vector<PosedFrame> pose_gltf_keys(const GltfSkinnedMesh& skinned, const std::string& animation_name);
+
 // The rest mesh welded by clean_mesh() with the map from its vertices to the rest_vertices rows they came
 // from (the lowest-numbered corner of each welded group): welded.V() == rest_vertices(source_vertex, :).
 struct WeldedSkin {
