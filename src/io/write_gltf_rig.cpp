@@ -116,6 +116,12 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
   model.buffers.resize(1);
   BufferBuilder bb{model};
 
+  // The skin's joints: the root first, so that the unused JOINTS_0 slots, which must be 0 with weight 0, point at
+  // the root, which carries no weight (no joint is then repeated with a non-zero weight); then in index order.
+  std::vector<int> skin_joints{rig.root}, skin_index(J, 0);
+  for (int j = 0; j < J; ++j)
+    if (j != rig.root) skin_index[j] = static_cast<int>(skin_joints.size()), skin_joints.push_back(j);
+
   // The mesh: positions, normals, triangles, skin attributes.
   const Eigen::MatrixX3d& V = reference.V();
   const Eigen::MatrixX3d normals = vertex_normals(reference);
@@ -128,13 +134,14 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
     n = n.norm() > 0.5f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f(0.f, 0.f, 1.f);  // unreferenced vertex
     for (int c = 0; c < 3; ++c) nrm.push_back(n[c]);
     Eigen::Vector4d w = Eigen::Vector4d::Zero();
-    Eigen::Vector4i j = Eigen::Vector4i::Constant(rig.root);  // padding: the root, which carries no weight
+    Eigen::Vector4i j = Eigen::Vector4i::Zero();
     for (int c = 0; c < SkinWeights::kMaxInfluences; ++c)
-      if (W.influence(v, c) >= 0 && W.weight(v, c) > 0.0) w[c] = W.weight(v, c), j[c] = rig.bone_joint[W.influence(v, c)];
+      if (W.influence(v, c) >= 0 && W.weight(v, c) > 0.0)
+        w[c] = W.weight(v, c), j[c] = skin_index[rig.bone_joint[W.influence(v, c)]];
     const Eigen::Vector4f f = normalised_weights(w);
     for (int c = 0; c < 4; ++c) {
       wts.push_back(w[c] > 0.0 ? f[c] : 0.0f);
-      jts.push_back(static_cast<uint16_t>(w[c] > 0.0 ? j[c] : rig.root));
+      jts.push_back(static_cast<uint16_t>(w[c] > 0.0 ? j[c] : 0));
     }
   }
   const Eigen::MatrixX3i& F = reference.F();
@@ -178,7 +185,7 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
   skin.name = "rig";
   skin.skeleton = rig.root;
   std::vector<float> ibm;
-  for (int j = 0; j < J; ++j) {
+  for (int j : skin_joints) {
     skin.joints.push_back(j);
     Eigen::Matrix4f M = Eigen::Matrix4f::Identity();
     M.topRightCorner<3, 1>() = -J0.row(j).transpose().cast<float>();

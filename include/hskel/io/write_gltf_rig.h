@@ -5,7 +5,8 @@
 //     reference position (the nodes' own translation / rotation are the reference pose), and inverse bind matrices
 //     [I | -J_c^0];
 //   - JOINTS_0 / WEIGHTS_0: the rig's weights (<= 4 per vertex, each row normalised in float); bone b's weight goes
-//     to the node of its child joint bone_joint[b], which carries that bone's rotation; the root carries none;
+//     to the node of its child joint bone_joint[b], which carries that bone's rotation; the root carries none and
+//     is the skin's first joint (unused slots: joint 0, weight 0), the others follow in index order;
 //   - one animation, keyframe k = pose k at time k / frames_per_second, LINEAR: every joint node's rotation and
 //     translation (its frame in rig_export.h relative to its parent's), so that skinning by the file reproduces the
 //     rig's linear blend skinning in every pose.
