@@ -97,7 +97,7 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw IoError(path + ": cannot write");
 }
 
-void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
+ExtractResult run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
                  const ExtractOptions& opts, const std::string& out_dir, double read_seconds,
                  const Reporter& reporter) {
   std::vector<const Mesh*> ptr;
@@ -127,6 +127,7 @@ void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>&
       "%.3f\n",
       read_seconds, r.timings.map_source, r.timings.harmonic, r.timings.reeb, r.timings.joints,
       r.timings.optimise, r.timings.total);
+  return r;
 }
 
 }  // namespace hskel::cli

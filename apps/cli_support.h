@@ -13,6 +13,7 @@
 #include "hskel/harmonic/harmonic_field.h"
 #include "hskel/mesh/mesh.h"
 #include "hskel/skeleton/extract_options.h"
+#include "hskel/skeleton/extract_skeleton.h"
 
 namespace hskel::cli {
 
@@ -42,6 +43,7 @@ Command add_pose_gltf_command(CLI::App& app, Context& ctx);
 Command add_benchmark_command(CLI::App& app, Context& ctx);
 Command add_rig_command(CLI::App& app, Context& ctx);
 Command add_segment_command(CLI::App& app, Context& ctx);
+Command add_export_command(CLI::App& app, Context& ctx);
 #ifdef HSKEL_HAVE_CGAL
 Command add_remesh_command(CLI::App& app, Context& ctx);
 Command add_mcf_skeleton_command(CLI::App& app, Context& ctx);
@@ -72,8 +74,8 @@ void write_harmonic(const std::string& out, const Mesh& mesh, const HarmonicFiel
 void write_text(const std::string& path, const std::string& text);
 
 // Runs the extraction on poses already read, writes `out_dir` (skeleton.json and the inspection files) and
-// prints the one-screen summary. source: on the reference pose, or -1 for the automatic choice.
-void run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
+// prints the one-screen summary; returns the result. source: on the reference pose, or -1 for the automatic choice.
+ExtractResult run_extract(const std::vector<std::string>& files, const std::vector<Mesh>& meshes, int source,
                  const ExtractOptions& options, const std::string& out_dir, double read_seconds,
                  const Reporter& reporter);
 

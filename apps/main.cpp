@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   const std::vector<cli::Command> commands{
       cli::add_info_command(app, ctx),      cli::add_harmonic_command(app, ctx),
       cli::add_extract_command(app, ctx),   cli::add_rig_command(app, ctx),
-      cli::add_segment_command(app, ctx),   cli::add_eval_command(app, ctx),
+      cli::add_segment_command(app, ctx),   cli::add_export_command(app, ctx),
+      cli::add_eval_command(app, ctx),
       cli::add_synth_command(app, ctx),     cli::add_example_command(app, ctx),
       cli::add_pose_gltf_command(app, ctx), cli::add_benchmark_command(app, ctx),
 #ifdef HSKEL_HAVE_CGAL

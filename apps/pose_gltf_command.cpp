@@ -11,11 +11,13 @@ namespace {
 struct PoseGltfArgs {
   std::string in, animation, out;
   int frames = 8;
+  bool at_keys = false;
 };
 
 void run_pose_gltf(const PoseGltfArgs& a, const Reporter& reporter) {
   const GltfSkinnedMesh skinned = read_gltf_skin(a.in);
-  const auto frames = pose_gltf_animation(skinned, a.animation, a.frames);
+  const auto frames =
+      a.at_keys ? pose_gltf_keys(skinned, a.animation) : pose_gltf_animation(skinned, a.animation, a.frames);
   const auto files = write_posed_frames(a.out, skinned, a.animation, frames, reporter);
   std::printf("%s: %zu joints, %zu corners, %ld triangles; animation '%s' -> %zu poses in %s\n", a.in.c_str(),
               skinned.joint_names.size(), static_cast<size_t>(skinned.rest_vertices.rows()),
@@ -33,6 +35,7 @@ Command add_pose_gltf_command(CLI::App& app, Context& ctx) {
   cmd->add_option("FILE", a->in, "Skinned glTF file (.gltf or .glb)")->required();
   cmd->add_option("--animation", a->animation, "Name of the animation to sample")->required();
   cmd->add_option("--frames", a->frames, "Evenly spaced frames over the animation")->capture_default_str();
+  cmd->add_flag("--at-keys", a->at_keys, "One frame at every key time instead (e.g. a GLB of `hskel export`)");
   cmd->add_option("-o,--output", a->out, "Output directory (pose_NN.obj, skeleton_truth.json)")->required();
   return {cmd, [&ctx, a] { run_pose_gltf(*a, ctx.reporter); }};
 }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli_support.h"
+#include "export_flags.h"
 #include "extract_flags.h"
 #include "hskel/core/error.h"
 #include "hskel/io/write_rig.h"
@@ -20,6 +21,7 @@ struct RigArgs {
   ExtractArgs extract;
   RigOptions rig;
   bool no_visibility = false;
+  ExportArgs exports;
 };
 
 void run_rig(RigArgs& a, const Reporter& reporter) {
@@ -28,6 +30,7 @@ void run_rig(RigArgs& a, const Reporter& reporter) {
   a.rig.threads = a.extract.options.threads;
   std::string why;
   if (!a.rig.is_valid(&why)) throw InvalidInput("rig options: " + why);
+  check_export_args(a.exports);
   const ReadPoses p = read_poses(a.extract, reporter);
   std::vector<const Mesh*> poses;
   for (const Mesh& m : p.meshes) poses.push_back(&m);
@@ -59,6 +62,7 @@ void run_rig(RigArgs& a, const Reporter& reporter) {
                 fitted.rmse, fitted.max, heat.rmse, heat.max,
                 rig.identical_connectivity[k] ? "" : "; correspondence by intrinsic match and closest points");
   }
+  run_exports(a.exports, rig, ref);
 }
 
 }  // namespace
@@ -84,6 +88,7 @@ Command add_rig_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--no-visibility", a->no_visibility,
                 "Bone heat attaches every vertex to its nearest bone, seen or not")
       ->group("Rig");
+  add_export_flags(cmd, a->exports, "Exports");
   return {cmd, [&ctx, a] { run_rig(*a, ctx.reporter); }};
 }
 
