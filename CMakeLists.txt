@@ -117,6 +117,10 @@ if(HSKEL_BUILD_TESTS)
     target_compile_definitions(hskel_tests PRIVATE HSKEL_CLI_PATH="$<TARGET_FILE:hskel_cli>")
   endif()
   gtest_discover_tests(hskel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(HSKEL_BUILD_APPS)
+    # The exports opened by Blender, Khronos glTF-Validator and our own reader (tests/consumers).
+    add_subdirectory(tests/consumers)
+  endif()
 
   # The end-to-end regressions on the benchmark's remeshings (tests/regression), their own executable and ctest
   # label: `ctest -L regression` runs them alone, a plain `ctest` runs them with the rest. They remesh: CGAL only.

@@ -14,3 +14,8 @@ $SUDO apt-get install -y --no-install-recommends \
   libgtest-dev libgmock-dev googletest libbenchmark-dev \
   libnanoflann-dev libembree-dev \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+# The exports' consumers in the test run (tests/consumers): Node.js for Khronos glTF-Validator (npm package
+# gltf-validator, which the test installs into the build tree; this nodejs brings npm itself, and a separate `npm`
+# package conflicts with it), Blender 3.4 headless with the numpy its glTF importer needs, python3 for the checks.
+$SUDO apt-get install -y --no-install-recommends nodejs blender python3 python3-numpy
+command -v npm > /dev/null || $SUDO apt-get install -y --no-install-recommends npm  # Debian's own nodejs has no npm
