@@ -12,7 +12,7 @@ start=$(date +%s)
 echo "example $out/example/rig $out/example/rig.glb $out/example/rig.bvh" > "$out/sets"
 wolf="$data/hyperspectral-skinning-gt/wolf-all"
 if [ -f "$wolf/wolf_clean.obj" ]; then
-  "$hskel" rig "$wolf/wolf_clean.obj" "$wolf"/poses-1/wolf-{1,2,3,4}.obj -o "$out/wolf/rig" > "$out/wolf.log"
+  "$hskel" rig "$wolf/wolf_clean.obj" "$wolf"/poses-1/wolf-{1,2,3,4,5,6}.obj -o "$out/wolf/rig" > "$out/wolf.log"
   "$hskel" export "$out/wolf/rig" --glb "$out/wolf/wolf.glb" --bvh "$out/wolf/wolf.bvh" --rignet "$out/wolf/wolf_rignet.txt" >> "$out/wolf.log"
   echo "wolf $out/wolf/rig $out/wolf/wolf.glb $out/wolf/wolf.bvh" >> "$out/sets"
 else
