@@ -3,7 +3,7 @@
 # checks them (check_blender.py). Usage: blender.sh CONSUMERS_DIR. Exit 77 (ctest: skipped) without blender or
 # its python3-numpy.
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "${0%/*}" && pwd)
 out=$1
 if ! command -v blender > /dev/null; then
   echo "blender not found (scripts/install-deps.sh installs Debian's blender and python3-numpy): Blender test skipped"

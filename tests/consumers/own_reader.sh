@@ -3,7 +3,7 @@
 # keyframe, each the rig's reference skinned into that pose (the rig directory's reconstructed_KK.obj), within 1e-5
 # of the reference's diagonal. Usage: own_reader.sh HSKEL CONSUMERS_DIR.
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "${0%/*}" && pwd)
 hskel=$1 out=$2
 status=0
 while read -r name rig glb bvh; do
