@@ -3,7 +3,8 @@
 # checks them (check_blender.py). Usage: blender.sh CONSUMERS_DIR. Exit 77 (ctest: skipped) without blender or
 # its python3-numpy.
 set -euo pipefail
-here=$(cd "${0%/*}" && pwd)
+case $0 in */*) here=${0%/*} ;; *) here=. ;; esac
+here=$(cd "$here" && pwd)
 out=$1
 if ! command -v blender > /dev/null; then
   echo "blender not found (scripts/install-deps.sh installs Debian's blender and python3-numpy): Blender test skipped"

@@ -3,7 +3,8 @@
 # the repository) on every GLB of the rigs that make_rigs.sh wrote: 0 errors and 0 warnings each.
 # Usage: gltf_validator.sh CONSUMERS_DIR NODE_DIR. Exit 77 (ctest: skipped) without node or npm.
 set -euo pipefail
-here=$(cd "${0%/*}" && pwd)
+case $0 in */*) here=${0%/*} ;; *) here=. ;; esac
+here=$(cd "$here" && pwd)
 out=$1 node_dir=$2
 version=2.0.0-dev.3.10
 if ! command -v node > /dev/null || ! command -v npm > /dev/null; then

@@ -3,7 +3,8 @@
 # keyframe, each the rig's reference skinned into that pose (the rig directory's reconstructed_KK.obj), within 1e-5
 # of the reference's diagonal. Usage: own_reader.sh HSKEL CONSUMERS_DIR.
 set -euo pipefail
-here=$(cd "${0%/*}" && pwd)
+case $0 in */*) here=${0%/*} ;; *) here=. ;; esac
+here=$(cd "$here" && pwd)
 hskel=$1 out=$2
 status=0
 while read -r name rig glb bvh; do
