@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hskel/io/gltf_animation.h"
 #include "hskel/io/read_skeleton.h"
 #include "test_support.h"
 
@@ -197,6 +199,29 @@ TEST_F(Cli, ErrorsAreOneLineAndANonZeroExit) {
   const CliRun bad = hskel(*dir_, {"extract", poses_[0], "-o", dir_->file("e5")});
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("POSES"), std::string::npos) << bad.err;
+}
+
+// hskel rig writes the exports it is asked for, hskel export re-roots a rig read from disk and writes them again
+// (their content is tested in tests/io/rig_exports_test.cpp and by tests/consumers), and its bad input is one line.
+TEST_F(Cli, RigExportsAndExportErrors) {
+  const std::string rig = dir_->file("rig");
+  const CliRun r = hskel(*dir_, {"rig", poses_[0], poses_[1], poses_[2], "-o", rig, "--glb", dir_->file("r.glb"),
+                                 "--bvh", dir_->file("r.bvh"), "--rignet", dir_->file("r.txt")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"r.glb", "r.bvh", "r.txt"}) EXPECT_TRUE(std::filesystem::exists(dir_->file(f))) << f;
+  EXPECT_NE(r.out.find("GLB: "), std::string::npos) << r.out;
+  const CliRun e = hskel(*dir_, {"export", rig, "--glb", dir_->file("e.glb"), "--root", "tip_0"});
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("root tip_0"), std::string::npos) << e.out;
+  const GltfSkinnedMesh g = read_gltf_skin(dir_->file("e.glb"));
+  EXPECT_EQ(g.joint_names.at(0), "tip_0");  // the root is the skin's first joint
+  EXPECT_EQ(g.joint_parent.at(0), -1);
+  expect_one_line_error(hskel(*dir_, {"export", rig}), "give --glb, --bvh or --rignet");
+  expect_one_line_error(hskel(*dir_, {"export", dir_->file("no_rig"), "--glb", dir_->file("x.glb")}), "rig.json");
+  expect_one_line_error(hskel(*dir_, {"export", rig, "--glb", dir_->file("no/dir/x.glb")}), "does not exist");
+  expect_one_line_error(hskel(*dir_, {"export", rig, "--glb", dir_->file("x.glb"), "--root", "nobody"}),
+                        "no joint is named 'nobody'");
+  expect_one_line_error(hskel(*dir_, {"export", rig, "--bvh", dir_->file("x.bvh"), "--fps", "0"}), "--fps");
 }
 
 }  // namespace
