@@ -1,6 +1,6 @@
-// hskel example [-o DIR]: the bundled example, generated (the synthetic figure) and run through the pipeline: the
-// skeleton (DIR/skeleton), the rig on it (DIR/rig, build_rig.h) and its exports for other tools: DIR/rig.glb (open
-// it in Blender), DIR/rig.bvh and DIR/rig_rignet.txt.
+// hskel example [-o DIR]: the bundled example, generated (the synthetic figure) and run through the pipeline:
+// the skeleton (DIR/skeleton), the rig on it (DIR/rig, build_rig.h) and its exports for other tools:
+// DIR/rig.glb (open it in Blender), DIR/rig.bvh and DIR/rig_rignet.txt.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -33,7 +33,8 @@ void run_example(const std::string& out, const Reporter& reporter) {
   write_harmonic((dir / "pose_00.harmonic.ply").string(), pose0.mesh, r);
   ExtractOptions eo;
   eo.keep_geometry = true;  // the rig reuses the extraction's operators
-  const ExtractResult x = run_extract(files, meshes, pose0.source_vertex, eo, (dir / "skeleton").string(), 0.0, reporter);
+  const ExtractResult x =
+      run_extract(files, meshes, pose0.source_vertex, eo, (dir / "skeleton").string(), 0.0, reporter);
   std::vector<const Mesh*> poses;
   for (const Mesh& m : meshes) poses.push_back(&m);
   const Rig rig = build_rig(poses, x, {}, reporter);

@@ -1,5 +1,6 @@
-// hskel export RIG_DIR --glb out.glb [--bvh out.bvh] [--rignet rig.txt] [--root NAME]: a rig written by `hskel rig`
-// (read_rig.h) exported for other tools (write_gltf_rig.h, write_bvh.h, write_rignet_rig.h), re-rooted first when
+// hskel export RIG_DIR --glb out.glb [--bvh out.bvh] [--rignet rig.txt] [--root NAME]: a rig written by
+// `hskel rig` (read_rig.h) exported for other tools (write_gltf_rig.h, write_bvh.h, write_rignet_rig.h),
+// re-rooted first when
 // --root names a joint (reroot_rig in rig_export.h).
 #include <cstdio>
 #include <memory>
@@ -34,9 +35,11 @@ void run_export(const ExportCommandArgs& a) {
 }  // namespace
 
 Command add_export_command(CLI::App& app, Context& ctx) {
-  auto* cmd = app.add_subcommand("export", "Export a rig directory (from `hskel rig`) as GLB, BVH or RigNet's rig");
+  auto* cmd =
+      app.add_subcommand("export", "Export a rig directory (from `hskel rig`) as GLB, BVH or RigNet's rig");
   auto a = std::make_shared<ExportCommandArgs>();
-  cmd->add_option("RIG_DIR", a->dir, "Directory written by `hskel rig` (rig.json, reference.obj, weights)")->required();
+  cmd->add_option("RIG_DIR", a->dir, "Directory written by `hskel rig` (rig.json, reference.obj, weights)")
+      ->required();
   add_export_flags(cmd, a->exports, "Exports");
   cmd->add_option("--root", a->root, "Root joint by name (default: the rig's root, its central junction)");
   return {cmd, [a] { run_export(*a); }};

@@ -12,9 +12,12 @@
 namespace hskel::cli {
 
 void add_export_flags(CLI::App* cmd, ExportArgs& a, const std::string& group) {
-  cmd->add_option("--glb", a.glb, "Write the rigged, animated mesh as glTF binary (keyframe k = pose k)")->group(group);
-  cmd->add_option("--bvh", a.bvh, "Write the skeleton and its poses as BVH (one frame per pose)")->group(group);
-  cmd->add_option("--rignet", a.rignet, "Write RigNet's plain-text rig (joints, root, hier, skin lines)")->group(group);
+  cmd->add_option("--glb", a.glb, "Write the rigged, animated mesh as glTF binary (keyframe k = pose k)")
+      ->group(group);
+  cmd->add_option("--bvh", a.bvh, "Write the skeleton and its poses as BVH (one frame per pose)")
+      ->group(group);
+  cmd->add_option("--rignet", a.rignet, "Write RigNet's plain-text rig (joints, root, hier, skin lines)")
+      ->group(group);
   cmd->add_option("--fps", a.fps, "Frames per second of the GLB's keyframes and the BVH's frames")
       ->capture_default_str()
       ->group(group);
@@ -48,9 +51,11 @@ void run_exports(const ExportArgs& a, const Rig& rig, const Mesh& reference) {
     b.frames_per_second = a.fps;
     write_bvh(a.bvh, rig, b);
     const auto dev = bvh_joint_deviation(rig, bvh_motion(rig, b), reference.bbox_diagonal());
-    std::printf("  BVH: %d joints, %zu frames -> %s; joints off the rig's by at most %.2e of the diagonal (pose %td)\n",
-                rig.skeleton.num_joints(), dev.size(), a.bvh.c_str(), *std::max_element(dev.begin(), dev.end()),
-                std::max_element(dev.begin(), dev.end()) - dev.begin());
+    std::printf(
+        "  BVH: %d joints, %zu frames -> %s; joints off the rig's by at most %.2e of the diagonal (pose "
+        "%td)\n",
+        rig.skeleton.num_joints(), dev.size(), a.bvh.c_str(), *std::max_element(dev.begin(), dev.end()),
+        std::max_element(dev.begin(), dev.end()) - dev.begin());
   }
   if (!a.rignet.empty()) {
     RigNetOptions r;

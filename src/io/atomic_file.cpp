@@ -15,7 +15,8 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   if (target.filename().empty()) throw IoError(path + ": not a file name");
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot write: the directory " + dir.string() + " does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw IoError(path + ": cannot write: the directory " + dir.string() + " does not exist");
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a directory");
   // The process id keeps concurrent writers of the same target apart.
   const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));

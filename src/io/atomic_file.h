@@ -1,6 +1,6 @@
-// Internal to src/io: files written whole or not at all. The bytes go to a temporary file beside the target (same
-// directory, so the rename stays on one file system), which is then renamed over it: a reader never sees a half
-// written export, and a failed write leaves any previous file in place.
+// Internal to src/io: files written whole or not at all. The bytes go to a temporary file beside the target
+// (same directory, so the rename stays on one file system), which is then renamed over it: a reader never
+// sees a half written export, and a failed write leaves any previous file in place.
 #pragma once
 
 #include <string>

@@ -20,7 +20,8 @@ std::vector<int> bone_of_joint(const Rig& rig) {
   }
   for (int j = 0; j < J; ++j)
     if (rig.skeleton.parent[j] >= 0 && of[j] < 0)
-      throw InvalidInput("rig: no bone ends at joint " + std::to_string(j) + " (" + rig.skeleton.names[j] + ")");
+      throw InvalidInput("rig: no bone ends at joint " + std::to_string(j) + " (" + rig.skeleton.names[j] +
+                         ")");
   return of;
 }
 
@@ -33,9 +34,11 @@ void check_exportable_rig(const Rig& rig, const Mesh* reference) {
     throw InvalidInput("rig: " + std::to_string(rig.transforms.size()) + " poses of transforms for " +
                        std::to_string(N) + " poses of joints");
   for (const auto& P : s.joints)
-    if (P.rows() != J || !P.allFinite()) throw InvalidInput("rig: a pose's joints are not " + std::to_string(J) + " finite points");
+    if (P.rows() != J || !P.allFinite())
+      throw InvalidInput("rig: a pose's joints are not " + std::to_string(J) + " finite points");
   if (rig.reference < 0 || rig.reference >= N) throw InvalidInput("rig: the reference pose is out of range");
-  if (rig.root < 0 || rig.root >= J || s.parent[rig.root] != -1) throw InvalidInput("rig: the root is not the root joint");
+  if (rig.root < 0 || rig.root >= J || s.parent[rig.root] != -1)
+    throw InvalidInput("rig: the root is not the root joint");
   if (static_cast<int>(breadth_first_order(s).size()) != J)
     throw InvalidInput("rig: the joints' parents do not form one tree");
   const std::vector<int> of = bone_of_joint(rig);
@@ -48,7 +51,8 @@ void check_exportable_rig(const Rig& rig, const Mesh* reference) {
   const int B = static_cast<int>(rig.bone_joint.size());
   for (const SkinWeights* w : {&rig.weights, &rig.heat_weights}) {
     if (w->num_vertices() != reference->num_vertices() || w->weight.rows() != w->influence.rows())
-      throw InvalidInput("rig: " + std::to_string(w->num_vertices()) + " rows of weights for a reference mesh of " +
+      throw InvalidInput("rig: " + std::to_string(w->num_vertices()) +
+                         " rows of weights for a reference mesh of " +
                          std::to_string(reference->num_vertices()) + " vertices");
     for (int v = 0; v < w->num_vertices(); ++v) {
       double sum = 0.0;
@@ -56,7 +60,8 @@ void check_exportable_rig(const Rig& rig, const Mesh* reference) {
         const int b = w->influence(v, c);
         const double x = w->weight(v, c);
         if (b >= B || (b < 0 && x != 0.0) || !(x >= 0.0))
-          throw InvalidInput("rig: vertex " + std::to_string(v) + " has a weight on no bone or a negative weight");
+          throw InvalidInput("rig: vertex " + std::to_string(v) +
+                             " has a weight on no bone or a negative weight");
         if (b >= 0) sum += x;
       }
       if (!(sum > 0.0)) throw InvalidInput("rig: vertex " + std::to_string(v) + " has no weight");

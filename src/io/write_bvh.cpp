@@ -17,7 +17,8 @@ bool BvhOptions::is_valid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(frames_per_second > 0.0 && std::isfinite(frames_per_second))) return fail("frames_per_second must be positive");
+  if (!(frames_per_second > 0.0 && std::isfinite(frames_per_second)))
+    return fail("frames_per_second must be positive");
   if (!(end_site > 0.0 && std::isfinite(end_site))) return fail("end_site must be positive");
   if (!(junction_rotation_pull >= 0.0 && std::isfinite(junction_rotation_pull)))
     return fail("junction_rotation_pull must be >= 0");
@@ -40,12 +41,15 @@ std::string number(double x) {
   return s;
 }
 
-std::string triple(const Eigen::Vector3d& v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
+std::string triple(const Eigen::Vector3d& v) {
+  return number(v.x()) + " " + number(v.y()) + " " + number(v.z());
+}
 
 }  // namespace
 
 Eigen::Vector3d euler_zxy_degrees(const Eigen::Matrix3d& R) {
-  // R = Rz Rx Ry: its last row is (-cos x sin y, sin x, cos x cos y), its second column (-sin z cos x, cos z cos x, .).
+  // R = Rz Rx Ry: its last row is (-cos x sin y, sin x, cos x cos y), its second column (-sin z cos x, cos z
+  // cos x, .).
   const double sx = std::clamp(R(2, 1), -1.0, 1.0);
   const double x = std::asin(sx);
   double y, z;
@@ -79,12 +83,13 @@ BvhMotion bvh_motion(const Rig& rig, const BvhOptions& options) {
       } else if (ch.size() == 1) {
         R[j] = rig.transforms[k][of[ch[0]]].R;
       } else {
-        // Kabsch: max trace(R^T sum b a^T) over the outgoing bones (a rest, b pose), plus the pull towards each
-        // bone's rotation weighted by its squared length (the same units).
+        // Kabsch: max trace(R^T sum b a^T) over the outgoing bones (a rest, b pose), plus the pull towards
+        // each bone's rotation weighted by its squared length (the same units).
         Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
         for (int c : ch) {
           const Eigen::Vector3d a = J0.row(c) - J0.row(j), b = Jk.row(c) - Jk.row(j);
-          M += b * a.transpose() + options.junction_rotation_pull * a.squaredNorm() * rig.transforms[k][of[c]].R;
+          M += b * a.transpose() +
+               options.junction_rotation_pull * a.squaredNorm() * rig.transforms[k][of[c]].R;
         }
         R[j] = nearest_rotation(M);
       }
@@ -92,7 +97,9 @@ BvhMotion bvh_motion(const Rig& rig, const BvhOptions& options) {
     Eigen::MatrixX3d P(J, 3);
     for (int j : breadth_first_order(s)) {
       const int p = s.parent[j];
-      P.row(j) = p < 0 ? Jk.row(j) : Eigen::RowVector3d(P.row(p) + (R[p] * (J0.row(j) - J0.row(p)).transpose()).transpose());
+      P.row(j) =
+          p < 0 ? Jk.row(j)
+                : Eigen::RowVector3d(P.row(p) + (R[p] * (J0.row(j) - J0.row(p)).transpose()).transpose());
     }
     m.rotation.push_back(R);
     m.joints.push_back(P);
@@ -129,8 +136,9 @@ void write_bvh(const std::string& path, const Rig& rig, const BvhOptions& option
     const Eigen::Vector3d off = p < 0 ? Eigen::Vector3d(J0.row(j)) : Eigen::Vector3d(J0.row(j) - J0.row(p));
     text += indent(d) + (p < 0 ? "ROOT " : "JOINT ") + names[j] + "\n" + indent(d) + "{\n";
     text += indent(d + 1) + "OFFSET " + triple(off) + "\n";
-    text += indent(d + 1) + (p < 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                                   : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    text +=
+        indent(d + 1) + (p < 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                               : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
     if (children[j].empty()) {
       const Eigen::Vector3d tip = options.end_site * (p < 0 ? Eigen::Vector3d(0.0, 1.0, 0.0) : off);
       text += indent(d + 1) + "End Site\n" + indent(d + 1) + "{\n" + indent(d + 2) + "OFFSET " + triple(tip) +
@@ -160,7 +168,8 @@ void write_bvh(const std::string& path, const Rig& rig, const BvhOptions& option
     for (int j : order) {
       const int p = s.parent[j];
       if (p < 0) frame += triple(s.joints[k].row(j).transpose()) + " ";
-      const Eigen::Matrix3d local = p < 0 ? m.rotation[k][j] : Eigen::Matrix3d(m.rotation[k][p].transpose() * m.rotation[k][j]);
+      const Eigen::Matrix3d local =
+          p < 0 ? m.rotation[k][j] : Eigen::Matrix3d(m.rotation[k][p].transpose() * m.rotation[k][j]);
       frame += triple(euler_zxy_degrees(local)) + " ";
     }
     frame.back() = '\n';

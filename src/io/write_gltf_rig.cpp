@@ -29,7 +29,8 @@ bool GltfRigOptions::is_valid(std::string* why) const {
 
 namespace {
 
-// The model's one buffer, filled view by view; every view starts on a 4-byte boundary (the largest component here).
+// The model's one buffer, filled view by view; every view starts on a 4-byte boundary (the largest component
+// here).
 struct BufferBuilder {
   tinygltf::Model& model;
 
@@ -97,7 +98,8 @@ Eigen::Vector4f normalised_weights(const Eigen::Vector4d& w) {
 
 }  // namespace
 
-void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& reference, const GltfRigOptions& options) {
+void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& reference,
+                    const GltfRigOptions& options) {
   std::string why;
   if (!options.is_valid(&why)) throw InvalidInput("glTF export options: " + why);
   check_exportable_rig(rig, &reference);
@@ -116,8 +118,9 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
   model.buffers.resize(1);
   BufferBuilder bb{model};
 
-  // The skin's joints: the root first, so that the unused JOINTS_0 slots, which must be 0 with weight 0, point at
-  // the root, which carries no weight (no joint is then repeated with a non-zero weight); then in index order.
+  // The skin's joints: the root first, so that the unused JOINTS_0 slots, which must be 0 with weight 0,
+  // point at the root, which carries no weight (no joint is then repeated with a non-zero weight); then in
+  // index order.
   std::vector<int> skin_joints{rig.root}, skin_index(J, 0);
   for (int j = 0; j < J; ++j)
     if (j != rig.root) skin_index[j] = static_cast<int>(skin_joints.size()), skin_joints.push_back(j);
@@ -131,7 +134,8 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
     push3(pos, V.row(v).transpose());
     Eigen::Vector3f n = normals.row(v).transpose().cast<float>();
-    n = n.norm() > 0.5f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f(0.f, 0.f, 1.f);  // unreferenced vertex
+    n = n.norm() > 0.5f ? Eigen::Vector3f(n.normalized())
+                        : Eigen::Vector3f(0.f, 0.f, 1.f);  // unreferenced vertex
     for (int c = 0; c < 3; ++c) nrm.push_back(n[c]);
     Eigen::Vector4d w = Eigen::Vector4d::Zero();
     Eigen::Vector4i j = Eigen::Vector4i::Zero();
@@ -153,8 +157,8 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
                                             TINYGLTF_TARGET_ARRAY_BUFFER, true);
   prim.attributes["NORMAL"] =
       bb.accessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
-  prim.attributes["JOINTS_0"] = bb.accessor(jts, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4,
-                                            TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["JOINTS_0"] = bb.accessor(jts, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4,
+                                            4, TINYGLTF_TARGET_ARRAY_BUFFER);
   prim.attributes["WEIGHTS_0"] =
       bb.accessor(wts, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER);
   prim.indices = bb.accessor(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
@@ -246,7 +250,8 @@ void write_gltf_rig(const std::string& path, const Rig& rig, const Mesh& referen
 
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw IoError(path + ": tinygltf could not write the GLB");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw IoError(path + ": tinygltf could not write the GLB");
   io_detail::write_file_atomically(path, out.str());
 }
 

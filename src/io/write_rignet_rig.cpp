@@ -17,7 +17,8 @@ std::string rignet_rig_text(const Rig& rig, const RigNetOptions& options) {
   const auto children = s.children();
   const std::vector<std::string> names = token_names(s.names);
   const Eigen::MatrixX3d& J0 = s.joints[rig.reference];
-  // The bone ending at c is bound to its parent joint p, or to p's duplicate for c when p has several children.
+  // The bone ending at c is bound to its parent joint p, or to p's duplicate for c when p has several
+  // children.
   std::vector<std::string> head(J);  // per child joint c, the name of the joint its bone is bound to
   struct Line {
     std::string name;
@@ -48,8 +49,8 @@ std::string rignet_rig_text(const Rig& rig, const RigNetOptions& options) {
       head[ch[i]] = dup;
     }
   }
-  // Breadth first as RigNet writes it: hier lines of one level before the next. The duplicates sit between p and
-  // its children, so order the pairs by the depth of their child.
+  // Breadth first as RigNet writes it: hier lines of one level before the next. The duplicates sit between p
+  // and its children, so order the pairs by the depth of their child.
   std::vector<std::pair<int, std::pair<std::string, std::string>>> ordered;
   {
     std::vector<std::pair<std::string, int>> depth{{names[rig.root], 0}};
